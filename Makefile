@@ -1,0 +1,48 @@
+# Thin wrapper over CMake presets. `make demo` and `make test` do all set-up themselves.
+JOBS ?= $(shell nproc)
+DEMO_CASE ?= cases/filter2d/case.toml
+BUILD := build/release
+FRAZIL := $(BUILD)/src/app/frazil
+
+.PHONY: all deps build demo test test-unit sanitize fuzz bench format format-check clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+build: deps
+	@cmake --preset release >/dev/null
+	@cmake --build --preset release -j $(JOBS)
+
+demo: build
+	$(FRAZIL) run $(DEMO_CASE)
+
+test: build
+	ctest --preset release -j $(JOBS)
+
+test-unit: build
+	ctest --preset release -j $(JOBS) -L unit
+
+sanitize: deps
+	@cmake --preset sanitize >/dev/null
+	@cmake --build --preset sanitize -j $(JOBS)
+	ctest --preset sanitize -j $(JOBS) -L unit
+
+fuzz: deps
+	@cmake --preset fuzz >/dev/null
+	@cmake --build --preset fuzz -j $(JOBS) --target fuzz_case_reader
+	build/fuzz/tests/fuzz/fuzz_case_reader -max_total_time=$${FUZZ_SECONDS:-60} \
+	  -artifact_prefix=build/fuzz/ build/fuzz/corpus tests/fuzz/corpus
+
+bench: build
+	@for b in $(BUILD)/bench/bench_*; do echo "== $$b"; $$b --benchmark_min_time=0.2; done
+
+format:
+	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
+
+format-check:
+	@git ls-files '*.cpp' '*.hpp' | xargs -r clang-format --dry-run -Werror
+
+clean:
+	rm -rf build

@@ -1,0 +1,13 @@
+include(FrazilTesting)
+# Each module owns tests/<kind>/<module>/CMakeLists.txt; a folder joins once it has one.
+foreach(kind unit verification regression)
+  file(GLOB subdirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*)
+  foreach(dir IN LISTS subdirs)
+    if(EXISTS ${dir}/CMakeLists.txt)
+      add_subdirectory(${dir})
+    endif()
+  endforeach()
+endforeach()
+if(FRAZIL_BUILD_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()
