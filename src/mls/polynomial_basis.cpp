@@ -1,0 +1,135 @@
+#include "mls/polynomial_basis.hpp"
+
+#include <string>
+
+#include "core/error.hpp"
+
+namespace frazil::mls {
+namespace {
+
+using Exps = std::array<int, 3>;
+
+constexpr std::array<Exps, 10> kExps2d = {{{0, 0, 0},
+                                           {1, 0, 0},
+                                           {0, 1, 0},
+                                           {2, 0, 0},
+                                           {1, 1, 0},
+                                           {0, 2, 0},
+                                           {3, 0, 0},
+                                           {2, 1, 0},
+                                           {1, 2, 0},
+                                           {0, 3, 0}}};
+
+constexpr std::array<Exps, 20> kExps3d = {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {2, 0, 0},
+                                           {1, 1, 0}, {1, 0, 1}, {0, 2, 0}, {0, 1, 1}, {0, 0, 2},
+                                           {3, 0, 0}, {2, 1, 0}, {2, 0, 1}, {1, 2, 0}, {1, 1, 1},
+                                           {1, 0, 2}, {0, 3, 0}, {0, 2, 1}, {0, 1, 2}, {0, 0, 3}}};
+
+// falling[a][b] = a! / (a − b)! for b ≤ a, 0 otherwise.
+constexpr int kFalling[4][4] = {{1, 0, 0, 0}, {1, 1, 0, 0}, {1, 2, 2, 0}, {1, 3, 6, 6}};
+constexpr int kBinomial[4][4] = {{1, 0, 0, 0}, {1, 1, 0, 0}, {1, 2, 1, 0}, {1, 3, 3, 1}};
+
+const Exps* exps_table(int dim) {
+  return dim == 2 ? kExps2d.data() : kExps3d.data();
+}
+
+void powers(const Vec3& xi, Real pw[3][4]) {
+  for (int k = 0; k < 3; ++k) {
+    pw[k][0] = 1.0;
+    pw[k][1] = xi[k];
+    pw[k][2] = xi[k] * xi[k];
+    pw[k][3] = pw[k][2] * xi[k];
+  }
+}
+
+}  // namespace
+
+int basis_size(int dim, int degree) {
+  if ((dim != 2 && dim != 3) || degree < 0 || degree > kMaxDegree) {
+    throw InputError("mls: basis needs dim 2 or 3 and degree 0..3, got dim " + std::to_string(dim) +
+                     ", degree " + std::to_string(degree));
+  }
+  static constexpr int kSizes[2][4] = {{1, 3, 6, 10}, {1, 4, 10, 20}};
+  return kSizes[dim - 2][degree];
+}
+
+const std::array<int, 3>& multi_index(int dim, int c) {
+  FRAZIL_ASSERT(c >= 0 && c < basis_size(dim, 3));
+  return exps_table(dim)[c];
+}
+
+int component_order(int dim, int c) {
+  const Exps& e = multi_index(dim, c);
+  return e[0] + e[1] + e[2];
+}
+
+int component_index(int dim, int ax, int ay, int az) {
+  const int order = ax + ay + az;
+  if (ax < 0 || ay < 0 || az < 0 || order > kMaxDegree || (dim == 2 && az != 0)) {
+    throw InputError("mls: no derivative component (" + std::to_string(ax) + ", " +
+                     std::to_string(ay) + ", " + std::to_string(az) + ") in " +
+                     std::to_string(dim) + "D (orders 0..3)");
+  }
+  const Exps* t = exps_table(dim);
+  const int n = basis_size(dim, 3);
+  for (int c = 0; c < n; ++c) {
+    if (t[c][0] == ax && t[c][1] == ay && t[c][2] == az) return c;
+  }
+  return -1;  // unreachable
+}
+
+void eval_basis(int dim, int degree, const Vec3& xi, Real* out) {
+  Real pw[3][4];
+  powers(xi, pw);
+  const Exps* t = exps_table(dim);
+  const int m = basis_size(dim, degree);
+  for (int i = 0; i < m; ++i) out[i] = pw[0][t[i][0]] * pw[1][t[i][1]] * pw[2][t[i][2]];
+}
+
+void eval_basis_derivatives(int dim, int degree, const Vec3& xi, int max_order, Real* out) {
+  Real pw[3][4];
+  powers(xi, pw);
+  const Exps* t = exps_table(dim);
+  const int m = basis_size(dim, degree);
+  const int nc = n_components(dim, max_order);
+  for (int c = 0; c < nc; ++c) {
+    const Exps& b = t[c];
+    for (int i = 0; i < m; ++i) {
+      const Exps& a = t[i];
+      Real v = 1.0;
+      for (int k = 0; k < 3 && v != 0.0; ++k) {
+        if (b[k] > a[k]) {
+          v = 0.0;
+        } else {
+          v *= kFalling[a[k]][b[k]] * pw[k][a[k] - b[k]];
+        }
+      }
+      out[c * m + i] = v;
+    }
+  }
+}
+
+void eval_averaged_basis(int dim, int degree, const Vec3& xi_j, Real h, const Real* moments,
+                         Real* out) {
+  Real pw[3][4];
+  powers(xi_j, pw);
+  const Real inv_h = 1.0 / h;
+  const Real inv_h_pow[4] = {1.0, inv_h, inv_h * inv_h, inv_h * inv_h * inv_h};
+  const Exps* t = exps_table(dim);
+  const int m = basis_size(dim, degree);
+  for (int i = 0; i < m; ++i) {
+    const Exps& a = t[i];
+    Real sum = 0.0;
+    // β ≤ α runs over basis entries of degree ≤ |α| (all are < m).
+    for (int c = 0; c < m; ++c) {
+      const Exps& b = t[c];
+      if (b[0] > a[0] || b[1] > a[1] || b[2] > a[2]) continue;
+      const Real coef = kBinomial[a[0]][b[0]] * kBinomial[a[1]][b[1]] * kBinomial[a[2]][b[2]];
+      sum += coef * pw[0][a[0] - b[0]] * pw[1][a[1] - b[1]] * pw[2][a[2] - b[2]] * moments[c] *
+             inv_h_pow[b[0] + b[1] + b[2]];
+    }
+    out[i] = sum;
+  }
+}
+
+}  // namespace frazil::mls
