@@ -1,0 +1,15 @@
+add_library(frazil_mesh
+  mesh.cpp
+  geometry_2d.cpp
+  geometry_3d.cpp
+  cell_types.cpp
+  checks.cpp
+  quality.cpp
+  describe.cpp
+  quadrature.cpp
+  cell_builder.cpp
+  generators/grid_lines.cpp
+  generators/channel_2d.cpp
+  generators/box_3d.cpp
+)
+target_link_libraries(frazil_mesh PUBLIC frazil_core PRIVATE frazil_options)

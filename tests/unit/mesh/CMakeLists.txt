@@ -1,0 +1,1 @@
+frazil_add_test(NAME test_mesh_geometry LABEL unit SOURCES test_geometry.cpp LIBS frazil_mesh)
