@@ -1,0 +1,14 @@
+# frazil_render: figures (PNG/SVG/PDF) with cairo: colour maps, axes, field maps, particles and
+# contact networks, time series, and redrawing a run's figures from its results folder.
+add_library(frazil_render
+  axes.cpp
+  canvas.cpp
+  colormap.cpp
+  coolwarm_table.cpp
+  field_map.cpp
+  legend.cpp
+  map_figure.cpp
+  particles_plot.cpp
+  viridis_table.cpp
+)
+target_link_libraries(frazil_render PUBLIC frazil_core PkgConfig::CAIRO PRIVATE frazil_options)

@@ -1,0 +1,4 @@
+frazil_add_test(NAME test_render_colormap LABEL unit SOURCES test_render_colormap.cpp
+                LIBS frazil_render)
+frazil_add_test(NAME test_render_field_map LABEL unit SOURCES test_render_field_map.cpp
+                LIBS frazil_render)
