@@ -1,2 +1,10 @@
 frazil_add_test(NAME test_mls_reproduction LABEL unit
   SOURCES test_mls_reproduction.cpp LIBS frazil_mls)
+frazil_add_test(NAME test_mls_kernels LABEL unit
+  SOURCES test_mls_kernels.cpp LIBS frazil_mls)
+frazil_add_test(NAME test_mls_basis LABEL unit
+  SOURCES test_mls_basis.cpp LIBS frazil_mls)
+frazil_add_test(NAME test_mls_stencil LABEL unit
+  SOURCES test_mls_stencil.cpp LIBS frazil_mls)
+frazil_add_test(NAME test_mls_operator LABEL unit
+  SOURCES test_mls_operator.cpp LIBS frazil_mls)
