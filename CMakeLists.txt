@@ -23,7 +23,7 @@ include(FrazilDependencies)
 include(FrazilVersion)
 
 # Modules in dependency order. A module joins the build once its folder has a CMakeLists.txt.
-set(FRAZIL_MODULES core mesh mls linalg fluid particles coupling io render app)
+set(FRAZIL_MODULES core mesh mesh_gmsh mls linalg fluid particles coupling io render app)
 foreach(module IN LISTS FRAZIL_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})
