@@ -1,0 +1,32 @@
+# The command line and the case set-up. frazil_app_lib holds everything but main(), so tests
+# link the same commands the executable runs.
+file(GLOB FRAZIL_SCHEMA_SECTIONS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/schema/*.cpp)
+add_library(frazil_app_lib
+  case_schema.cpp
+  ${FRAZIL_SCHEMA_SECTIONS}
+  run_settings.cpp
+  runner_registry.cpp
+  runners.cpp
+  cli.cpp
+  commands/common.cpp
+  commands/run_command.cpp
+  commands/check_command.cpp
+  commands/schema_command.cpp
+)
+target_link_libraries(frazil_app_lib PUBLIC frazil_core CLI11::CLI11 PRIVATE frazil_options)
+# Every module library that exists in this build (runners use them). OFF builds the app from
+# core alone, e.g. to work on the command line while a module does not compile.
+option(FRAZIL_APP_LINK_MODULES "Link frazil_app_lib with every module library present" ON)
+if(FRAZIL_APP_LINK_MODULES)
+  foreach(module mesh mls linalg fluid particles coupling io render)
+    if(TARGET frazil_${module})
+      target_link_libraries(frazil_app_lib PUBLIC frazil_${module})
+    endif()
+  endforeach()
+endif()
+if(FRAZIL_BUILD_FUZZ)
+  target_compile_options(frazil_app_lib PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+endif()
+
+add_executable(frazil main.cpp)
+target_link_libraries(frazil PRIVATE frazil_app_lib frazil_options)

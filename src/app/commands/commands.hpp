@@ -1,0 +1,34 @@
+#pragma once
+// The subcommands of `frazil`, one file each. Every add_*_command() registers its subcommand
+// on the CLI11 app; the subcommand's callback does the work and reports failure by throwing
+// (InputError: exit 2, RunError: exit 1; see app/cli.hpp).
+
+#include <ostream>
+
+#include <CLI/CLI.hpp>
+
+#include "app/runner_registry.hpp"
+
+namespace frazil::app {
+
+struct CommandContext {
+  const RunnerRegistry& runners;
+  std::ostream& out;
+  std::ostream& err;
+};
+
+// frazil run CASE [--out DIR] [--set section.key=value]...
+void add_run_command(CLI::App& app, const CommandContext& context);
+// frazil check CASE [--set section.key=value]...
+void add_check_command(CLI::App& app, const CommandContext& context);
+// frazil schema [--markdown]
+void add_schema_command(CLI::App& app, const CommandContext& context);
+
+// The runner registered for the case's kind; an InputError at case.kind listing the valid kinds
+// if there is none. Shared by run and check.
+const RunnerEntry& find_runner(const config::ResolvedConfig& config, const RunnerRegistry& runners);
+
+// Adds the repeatable `--set section.key=value` option.
+void add_set_option(CLI::App& command, std::vector<std::string>& overrides);
+
+}  // namespace frazil::app

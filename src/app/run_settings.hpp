@@ -1,0 +1,53 @@
+#pragma once
+// The settings of [case], [time], [output] and [physics] as plain structs, read from the
+// resolved case. Runners take what they need from here and from their modules' own structs.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/resolved_config.hpp"
+#include "core/types.hpp"
+
+namespace frazil::app {
+
+struct CaseSettings {
+  std::string name;
+  std::string kind;
+  std::string description;
+};
+
+struct TimeSettings {
+  Real dt = 0.0;                 // s
+  std::optional<Real> end_time;  // s; exactly one of end_time and steps is set
+  std::optional<std::int64_t> steps;
+
+  // Fraction of the run done after `step` steps at simulated time `time`.
+  double fraction_done(std::int64_t step, Real time) const;
+};
+
+struct OutputSettings {
+  std::optional<std::filesystem::path> directory;
+  std::int64_t every_steps = 10;
+  bool vtk = true;
+  bool figures = true;
+  std::string figure_format = "png";  // png, svg or pdf
+  std::vector<Real> figure_times;     // s, increasing
+};
+
+struct PhysicsSettings {
+  Vec3 gravity = Vec3(0.0, -9.81, 0.0);  // m/s^2
+};
+
+struct RunSettings {
+  CaseSettings case_info;
+  TimeSettings time;
+  OutputSettings output;
+  PhysicsSettings physics;
+};
+
+RunSettings read_run_settings(const config::ResolvedConfig& config);
+
+}  // namespace frazil::app

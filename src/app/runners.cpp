@@ -1,0 +1,20 @@
+// The runners of this build: one line per `case.kind`.
+//
+// To add one: write src/app/runners/<kind>.cpp with `void run_<kind>(RunContext&)` (see
+// app/runner_registry.hpp for what the context holds), declare it here and register it:
+//
+//   void run_filter(RunContext& context);
+//   ...
+//   runners.add("filter", "2D filter clogging (Marechal et al. 2014)", &run_filter);
+//
+// No runner is registered yet: the physics modules come first.
+#include "app/runner_registry.hpp"
+
+namespace frazil::app {
+
+RunnerRegistry default_runners() {
+  RunnerRegistry runners;
+  return runners;
+}
+
+}  // namespace frazil::app

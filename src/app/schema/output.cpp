@@ -1,0 +1,31 @@
+// [output]: where results go and which files are written.
+#include "core/config_schema.hpp"
+
+namespace frazil::app::schema {
+
+void declare_output(config::Schema& schema) {
+  auto section = schema.section(
+      "output", "Where the results go and which files a run writes (series.csv every step).");
+  section.string("directory")
+      .non_empty()
+      .optional()
+      .doc("Results folder; default results/<case.name>/. `frazil run --out DIR` overrides both.");
+  section.integer("every_steps")
+      .positive()
+      .default_value(10)
+      .doc("Write fields and particles (VTK) every this many steps, and at the last step.");
+  section.boolean("vtk").default_value(true).doc(
+      "Write fields/*.vtu, particles/*.vtp and contacts/*.vtp for ParaView.");
+  section.boolean("figures").default_value(true).doc(
+      "Draw quick-look figures into figures/ (solid fraction, velocity, contacts, pressure drop).");
+  section.enumeration("figure_format", {"png", "svg", "pdf"})
+      .default_value("png")
+      .doc("File format of the figures.");
+  section.real_array("figure_times", "s")
+      .non_negative()
+      .increasing()
+      .default_value({})
+      .doc("Simulated times at which figures are drawn; empty: at the end of the run only.");
+}
+
+}  // namespace frazil::app::schema

@@ -1,0 +1,420 @@
+#include "core/config_reader.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <tuple>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "core/config_check.hpp"
+#include "core/suggest.hpp"
+
+namespace frazil::config {
+
+std::string Diagnostic::to_string() const {
+  return format_location(where) + "error: " + message;
+}
+
+CaseError::CaseError(std::vector<Diagnostic> diagnostics)
+    : InputError(diagnostics.empty() ? std::string("invalid case") : diagnostics.front().message,
+                 diagnostics.empty() ? SourceLocation{} : diagnostics.front().where),
+      diagnostics_(std::move(diagnostics)) {}
+
+namespace {
+
+SourceLocation location_of(const toml::source_region& region, const std::string& file) {
+  return SourceLocation{file, static_cast<int>(region.begin.line),
+                        static_cast<int>(region.begin.column)};
+}
+
+std::string quoted_names(const std::vector<std::string>& names, std::string_view sep = ", ") {
+  return fmt::format("{}", fmt::join(names, sep));
+}
+
+// "string \"abc\"", "floating-point number 2.5", "table", ... for "found ..." in messages.
+std::string describe(const toml::node& node) {
+  std::ostringstream text;
+  switch (node.type()) {
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array: {
+      text << *node.as_array();
+      std::string shown = text.str();
+      if (shown.size() > 40) shown = shown.substr(0, 37) + "...";
+      return "an array " + shown;
+    }
+    case toml::node_type::string: {
+      std::string shown = node.as_string()->get();
+      if (shown.size() > 40) shown = shown.substr(0, 37) + "...";
+      return "the string " + quote_string(shown);
+    }
+    case toml::node_type::integer:
+      return fmt::format("the integer {}", node.as_integer()->get());
+    case toml::node_type::floating_point:
+      return "the real number " + format_real(node.as_floating_point()->get());
+    case toml::node_type::boolean:
+      return node.as_boolean()->get() ? "true" : "false";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    case toml::node_type::none:
+      break;
+  }
+  return "nothing";
+}
+
+std::string expected_text(const KeySpec& key) {
+  std::string text;
+  switch (key.type) {
+    case ValueType::boolean:
+      text = "true or false";
+      break;
+    case ValueType::integer:
+      text = "an integer";
+      break;
+    case ValueType::real:
+      text = "a real number";
+      break;
+    case ValueType::string:
+      text = "a string";
+      break;
+    case ValueType::enumeration:
+      text = fmt::format("one of the strings {}", fmt::join(key.choices, ", "));
+      break;
+    case ValueType::real_array:
+      text = key.length ? fmt::format("an array of {} reals", *key.length) : "an array of reals";
+      break;
+  }
+  if (!key.unit.empty()) text += fmt::format(" ({})", key.unit);
+  return text;
+}
+
+std::optional<double> as_number(const toml::node& node) {
+  if (const auto* x = node.as_floating_point()) return x->get();
+  if (const auto* i = node.as_integer()) return static_cast<double>(i->get());
+  return std::nullopt;
+}
+
+class Reader {
+ public:
+  Reader(const Schema& schema, const std::string& source_name)
+      : schema_(schema), source_name_(source_name), config_(schema, source_name) {}
+
+  void read_document(std::string_view text) {
+    toml::table root;
+    try {
+      root = toml::parse(text, std::string_view(source_name_));
+    } catch (const toml::parse_error& error) {
+      report(location_of(error.source(), source_name_),
+             fmt::format("TOML syntax error: {}", error.description()));
+      syntax_error_ = true;
+      return;
+    }
+    walk_table(root, "");
+    root_ = std::move(root);
+  }
+
+  void apply_override(const std::string& argument) {
+    const SourceLocation where{"--set " + argument, 0, 0};
+    const std::size_t equals = argument.find('=');
+    if (equals == std::string::npos || equals == 0) {
+      report(where, "expected --set section.key=value (for example --set time.dt=1e-3)");
+      return;
+    }
+    const std::string path = trim(argument.substr(0, equals));
+    const std::string text = trim(argument.substr(equals + 1));
+    const KeySpec* key = schema_.find_key(path);
+    if (key == nullptr) {
+      report(where, unknown_override_message(path));
+      return;
+    }
+    const bool bare_string =
+        (key->type == ValueType::string || key->type == ValueType::enumeration) &&
+        (text.empty() || (text.front() != '"' && text.front() != '\''));
+    if (bare_string) {
+      accept(*key, Value(text), Origin::override, where);
+      return;
+    }
+    toml::table parsed;
+    try {
+      const std::string document = "value = " + text;
+      parsed = toml::parse(std::string_view(document), std::string_view("--set"));
+    } catch (const toml::parse_error& error) {
+      report(where, fmt::format("{}: cannot read '{}' as a TOML value ({}); expected {}", path,
+                                text, error.description(), expected_text(*key)));
+      return;
+    }
+    const toml::node* value = parsed.get("value");
+    if (parsed.size() != 1 || value == nullptr) {
+      report(where, fmt::format("{}: '{}' is more than one TOML value; expected {}", path, text,
+                                expected_text(*key)));
+      return;
+    }
+    convert_and_accept(*key, *value, Origin::override, where);
+  }
+
+  void finish() {
+    if (syntax_error_) return;  // the file was not read: do not add "missing key" noise
+    for (const SectionSpec& section : schema_.sections()) {
+      const SourceLocation section_where = section_location(section.name);
+      for (const KeySpec& key : section.keys) {
+        if (config_.has(key.full_name())) continue;
+        if (key.presence == Presence::defaulted) {
+          config_.set(key, *key.default_value, Origin::default_value, {});
+        } else if (key.presence == Presence::required) {
+          report(section_where,
+                 fmt::format("missing required key {} ({}: {}); add it to [{}]", key.full_name(),
+                             key.type_text(), key.doc, section.name));
+        }
+      }
+      for (const auto& group : section.exactly_one_of) {
+        check_exactly_one(section, group, section_where);
+      }
+    }
+  }
+
+  ResolvedConfig result() {
+    if (!diagnostics_.empty()) {
+      std::stable_sort(diagnostics_.begin(), diagnostics_.end(),
+                       [](const Ordered& a, const Ordered& b) { return a.key < b.key; });
+      std::vector<Diagnostic> sorted;
+      for (Ordered& d : diagnostics_) sorted.push_back(std::move(d.diagnostic));
+      throw CaseError(std::move(sorted));
+    }
+    return std::move(config_);
+  }
+
+ private:
+  struct Ordered {
+    std::tuple<int, int, int> key;  // (0 file / 1 --set, line, column); unknown lines last
+    Diagnostic diagnostic;
+  };
+
+  static std::string trim(const std::string& text) {
+    const auto first = text.find_first_not_of(" \t");
+    if (first == std::string::npos) return {};
+    const auto last = text.find_last_not_of(" \t");
+    return text.substr(first, last - first + 1);
+  }
+
+  void report(SourceLocation where, std::string message) {
+    const bool from_command_line = where.file != source_name_;
+    const int line = where.line > 0 ? where.line : std::numeric_limits<int>::max();
+    diagnostics_.push_back(Ordered{{from_command_line ? 1 : 0, line, where.column},
+                                   Diagnostic{std::move(where), std::move(message)}});
+  }
+
+  SourceLocation section_location(const std::string& section) const {
+    if (!root_) return SourceLocation{source_name_, 0, 0};
+    const toml::node* node = root_->at_path(section).node();
+    if (node == nullptr) return SourceLocation{source_name_, 0, 0};
+    return location_of(node->source(), source_name_);
+  }
+
+  void walk_table(const toml::table& table, const std::string& prefix) {
+    const SectionSpec* section = prefix.empty() ? nullptr : schema_.find_section(prefix);
+    for (auto&& [name, node] : table) {
+      const std::string key_name(name.str());
+      const std::string path = prefix.empty() ? key_name : prefix + "." + key_name;
+      const SourceLocation key_where = location_of(name.source(), source_name_);
+      if (section != nullptr) {
+        if (const KeySpec* key = section->find_key(key_name)) {
+          convert_and_accept(*key, node, Origin::file, location_of(node.source(), source_name_));
+          continue;
+        }
+      }
+      if (schema_.is_table(path)) {
+        if (node.is_table()) {
+          walk_table(*node.as_table(), path);
+        } else {
+          report(location_of(node.source(), source_name_),
+                 fmt::format("{} must be a table (a [{}] section), found {}", path, path,
+                             describe(node)));
+        }
+        continue;
+      }
+      report(key_where, unknown_name_message(prefix, key_name, node.is_table()));
+    }
+  }
+
+  std::vector<std::string> child_sections(const std::string& prefix) const {
+    std::vector<std::string> names;
+    for (const SectionSpec& section : schema_.sections()) {
+      const std::string_view name = section.name;
+      if (prefix.empty()) {
+        const std::string top(name.substr(0, name.find('.')));
+        if (std::find(names.begin(), names.end(), top) == names.end()) names.push_back(top);
+      } else if (name.size() > prefix.size() && name.starts_with(prefix) &&
+                 name[prefix.size()] == '.') {
+        const std::string_view rest = name.substr(prefix.size() + 1);
+        const std::string child(rest.substr(0, rest.find('.')));
+        if (std::find(names.begin(), names.end(), child) == names.end()) names.push_back(child);
+      }
+    }
+    return names;
+  }
+
+  // Where else a key of this name is declared: "[time]" for "dt".
+  std::vector<std::string> sections_declaring(const std::string& key_name) const {
+    std::vector<std::string> found;
+    for (const SectionSpec& section : schema_.sections()) {
+      if (section.find_key(key_name) != nullptr) found.push_back("[" + section.name + "]");
+    }
+    return found;
+  }
+
+  std::string unknown_name_message(const std::string& prefix, const std::string& name,
+                                   bool is_table) const {
+    const std::string path = prefix.empty() ? name : prefix + "." + name;
+    const SectionSpec* section = prefix.empty() ? nullptr : schema_.find_section(prefix);
+    std::vector<std::string> keys;
+    if (section != nullptr) {
+      for (const KeySpec& key : section->keys) keys.push_back(key.name);
+    }
+    const std::vector<std::string> tables = child_sections(prefix);
+    std::vector<std::string> candidates = keys;
+    candidates.insert(candidates.end(), tables.begin(), tables.end());
+
+    std::string message = prefix.empty() && is_table ? fmt::format("unknown section [{}]", path)
+                                                     : fmt::format("unknown key {}", path);
+    if (auto guess = closest_match(name, candidates)) {
+      const bool guess_is_key = std::find(keys.begin(), keys.end(), *guess) != keys.end();
+      const std::string guessed_path = prefix.empty() ? *guess : prefix + "." + *guess;
+      message += guess_is_key || !prefix.empty() ? fmt::format("; did you mean {}?", guessed_path)
+                                                 : fmt::format("; did you mean [{}]?", *guess);
+    } else if (const auto elsewhere = sections_declaring(name); !elsewhere.empty()) {
+      message += fmt::format("; '{}' is a key of {}", name, quoted_names(elsewhere, " and "));
+    }
+    if (section != nullptr) {
+      message += fmt::format(" (keys of [{}]: {}", prefix, quoted_names(keys));
+      if (!tables.empty()) message += fmt::format("; tables: {}", quoted_names(tables));
+      message += ")";
+    } else if (!tables.empty()) {
+      message += prefix.empty()
+                     ? fmt::format(" (sections: {})", quoted_names(tables))
+                     : fmt::format(" (tables of [{}]: {})", prefix, quoted_names(tables));
+    }
+    return message;
+  }
+
+  std::string unknown_override_message(const std::string& path) const {
+    std::string message = fmt::format("unknown key {}", path);
+    if (auto guess = closest_match(path, schema_.key_names())) {
+      message += fmt::format("; did you mean {}?", *guess);
+    } else {
+      message += "; `frazil schema` lists every key";
+    }
+    return message;
+  }
+
+  void convert_and_accept(const KeySpec& key, const toml::node& node, Origin origin,
+                          const SourceLocation& where) {
+    const auto wrong_type = [&](const toml::node& culprit, const std::string& what) {
+      SourceLocation at = where;
+      if (origin == Origin::file) at = location_of(culprit.source(), source_name_);
+      report(at,
+             fmt::format("{}: expected {}, found {}", what, expected_text(key), describe(culprit)));
+    };
+    const std::string name = key.full_name();
+    switch (key.type) {
+      case ValueType::boolean:
+        if (const auto* b = node.as_boolean()) return accept(key, Value(b->get()), origin, where);
+        return wrong_type(node, name);
+      case ValueType::integer:
+        if (const auto* i = node.as_integer()) {
+          return accept(key, Value(static_cast<std::int64_t>(i->get())), origin, where);
+        }
+        return wrong_type(node, name);
+      case ValueType::real:
+        if (auto x = as_number(node)) return accept(key, Value(*x), origin, where);
+        return wrong_type(node, name);
+      case ValueType::string:
+      case ValueType::enumeration:
+        if (const auto* s = node.as_string()) return accept(key, Value(s->get()), origin, where);
+        return wrong_type(node, name);
+      case ValueType::real_array: {
+        const auto* array = node.as_array();
+        if (array == nullptr) return wrong_type(node, name);
+        std::vector<double> values;
+        for (std::size_t i = 0; i < array->size(); ++i) {
+          const toml::node& element = *array->get(i);
+          const auto x = as_number(element);
+          if (!x) return wrong_type(element, fmt::format("{}[{}]", name, i));
+          values.push_back(*x);
+        }
+        return accept(key, Value(std::move(values)), origin, where);
+      }
+    }
+  }
+
+  void accept(const KeySpec& key, Value value, Origin origin, const SourceLocation& where) {
+    if (std::string problem = check_value(key, value); !problem.empty()) {
+      report(where, std::move(problem));
+      return;
+    }
+    config_.set(key, std::move(value), origin, where);
+  }
+
+  void check_exactly_one(const SectionSpec& section, const std::vector<std::string>& group,
+                         const SourceLocation& section_where) {
+    std::vector<std::string> given;
+    for (const std::string& member : group) {
+      if (config_.has(section.name + "." + member)) given.push_back(member);
+    }
+    if (given.size() == 1) return;
+    std::vector<std::string> full;
+    for (const std::string& member : group) full.push_back(section.name + "." + member);
+    const std::string options = quoted_names(full, " or ");
+    if (given.empty()) {
+      report(section_where,
+             fmt::format("[{}] needs exactly one of {}; none is given", section.name, options));
+    } else {
+      const std::string& second = section.name + "." + given[1];
+      report(config_.where(second),
+             fmt::format("[{}] needs exactly one of {}, but {} are given", section.name, options,
+                         quoted_names(given, " and ")));
+    }
+  }
+
+  const Schema& schema_;
+  const std::string& source_name_;
+  ResolvedConfig config_;
+  std::optional<toml::table> root_;
+  bool syntax_error_ = false;
+  std::vector<Ordered> diagnostics_;
+};
+
+}  // namespace
+
+ResolvedConfig read_case_text(const Schema& schema, std::string_view text,
+                              const std::string& source_name,
+                              const std::vector<std::string>& overrides) {
+  Reader reader(schema, source_name);
+  reader.read_document(text);
+  for (const std::string& override_text : overrides) reader.apply_override(override_text);
+  reader.finish();
+  return reader.result();
+}
+
+ResolvedConfig read_case_file(const Schema& schema, const std::filesystem::path& file,
+                              const std::vector<std::string>& overrides) {
+  std::ifstream in(file, std::ios::binary);
+  std::error_code ec;
+  if (!in || std::filesystem::is_directory(file, ec)) {
+    throw InputError(
+        std::filesystem::exists(file, ec) ? "cannot read the case file" : "no such case file",
+        SourceLocation{file.string(), 0, 0});
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return read_case_text(schema, text.str(), file.string(), overrides);
+}
+
+}  // namespace frazil::config

@@ -1,0 +1,42 @@
+#include "core/config_writer.hpp"
+
+#include <fmt/format.h>
+
+#include "frazil/version.hpp"
+
+namespace frazil::config {
+namespace {
+
+std::string comment_for(const ResolvedEntry& entry) {
+  std::string comment = entry.spec->unit;
+  const char* origin = entry.origin == Origin::default_value ? "default"
+                       : entry.origin == Origin::override    ? "from --set"
+                                                             : "";
+  if (*origin != '\0') comment += comment.empty() ? origin : fmt::format(", {}", origin);
+  return comment.empty() ? std::string() : "  # " + comment;
+}
+
+}  // namespace
+
+std::string to_toml(const ResolvedConfig& config) {
+  std::string out = fmt::format(
+      "# Resolved case written by frazil {} (git {}) from {}.\n"
+      "# Every key with a value is listed, defaults filled in; `frazil check` reads it as is.\n",
+      kVersion, kGitHash, config.source_name());
+  for (const SectionSpec& section : config.schema().sections()) {
+    bool header_written = false;
+    for (const KeySpec& key : section.keys) {
+      const std::string name = key.full_name();
+      if (!config.has(name)) continue;
+      if (!header_written) {
+        out += fmt::format("\n[{}]\n", section.name);
+        header_written = true;
+      }
+      const ResolvedEntry& entry = config.entry(name);
+      out += fmt::format("{} = {}{}\n", key.name, format_value(entry.value), comment_for(entry));
+    }
+  }
+  return out;
+}
+
+}  // namespace frazil::config

@@ -1,0 +1,60 @@
+#pragma once
+// Named phase timers: wall time per phase (mesh, fluid solve, contacts, output, ...) accumulated
+// over a run, and the summary table printed at its end.
+//
+//   PhaseTimers timers;
+//   for (...) {
+//     { auto t = timers.scope("momentum predictor"); predict(...); }
+//     { auto t = timers.scope("contact projection"); project(...); }
+//   }
+//   spdlog::info("\n{}", timers.summary_table(total_wall_seconds));
+//
+// Phases appear in the table in the order they were first used. Not thread-safe: time phases
+// from the thread that orchestrates the step, not inside parallel loops.
+
+#include <chrono>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace frazil {
+
+struct PhaseTime {
+  std::string name;
+  double seconds = 0.0;
+  long calls = 0;
+};
+
+class PhaseTimers {
+ public:
+  // Adds `seconds` and one call to the phase (created on first use).
+  void add(std::string_view phase, double seconds);
+
+  // Times the enclosing scope as one call of `phase`.
+  class Scope {
+   public:
+    Scope(PhaseTimers& timers, std::string_view phase);
+    ~Scope();
+    Scope(const Scope&) = delete;
+    Scope& operator=(const Scope&) = delete;
+
+   private:
+    PhaseTimers& timers_;
+    std::string phase_;
+    std::chrono::steady_clock::time_point start_;
+  };
+  [[nodiscard]] Scope scope(std::string_view phase) { return Scope(*this, phase); }
+
+  const std::vector<PhaseTime>& phases() const { return phases_; }
+  // Seconds spent in the phase so far (0 if never used).
+  double seconds(std::string_view phase) const;
+
+  // A table: phase, calls, total s, mean per call, share of `wall_seconds` (the run's elapsed
+  // time; phases may overlap or leave gaps, so shares need not sum to 100 %).
+  std::string summary_table(double wall_seconds) const;
+
+ private:
+  std::vector<PhaseTime> phases_;
+};
+
+}  // namespace frazil

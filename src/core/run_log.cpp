@@ -1,0 +1,46 @@
+#include "core/run_log.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+
+#include "core/error.hpp"
+
+namespace frazil {
+namespace {
+std::shared_ptr<spdlog::sinks::sink> console_sink() {
+  auto sink = std::make_shared<spdlog::sinks::stdout_color_sink_mt>();
+  sink->set_pattern("[%^%l%$] %v");
+  return sink;
+}
+}  // namespace
+
+void init_console_log(spdlog::level::level_enum level) {
+  auto logger = std::make_shared<spdlog::logger>("frazil", console_sink());
+  logger->set_level(level);
+  spdlog::set_default_logger(logger);
+}
+
+RunLog::RunLog(const std::filesystem::path& file) : previous_(spdlog::default_logger()) {
+  std::shared_ptr<spdlog::sinks::basic_file_sink_mt> file_sink;
+  try {
+    file_sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>(file.string(), true);
+  } catch (const spdlog::spdlog_ex& error) {
+    throw RunError(fmt::format("cannot open the run log '{}': {}", file.string(), error.what()));
+  }
+  file_sink->set_pattern("%Y-%m-%d %H:%M:%S.%e [%l] %v");
+  std::vector<spdlog::sink_ptr> sinks =
+      previous_ ? previous_->sinks() : std::vector<spdlog::sink_ptr>{console_sink()};
+  sinks.push_back(file_sink);
+  auto logger = std::make_shared<spdlog::logger>("frazil", sinks.begin(), sinks.end());
+  logger->set_level(previous_ ? previous_->level() : spdlog::level::info);
+  logger->flush_on(spdlog::level::info);
+  spdlog::set_default_logger(logger);
+}
+
+RunLog::~RunLog() {
+  spdlog::default_logger()->flush();
+  if (previous_) spdlog::set_default_logger(previous_);
+}
+
+}  // namespace frazil
