@@ -1,0 +1,33 @@
+#include "particles/contact/warm_start.hpp"
+
+#include "particles/parallel.hpp"
+
+#include <algorithm>
+
+namespace frazil::particles::contact {
+
+void MultiplierCache::store(std::span<const std::uint64_t> keys, std::span<const Real> lambda) {
+  entries_.clear();
+  for (std::size_t c = 0; c < keys.size(); ++c)
+    if (lambda[c] > 0) entries_.emplace_back(keys[c], lambda[c]);
+  std::sort(entries_.begin(), entries_.end());
+}
+
+Index MultiplierCache::lookup(std::span<const std::uint64_t> keys, std::span<Real> lambda) const {
+  Index found = 0;
+  const auto n = static_cast<std::ptrdiff_t>(keys.size());
+#pragma omp parallel for reduction(+ : found) schedule(static) if (n > kParallelMin)
+  for (std::ptrdiff_t c = 0; c < n; ++c) {
+    auto it = std::lower_bound(entries_.begin(), entries_.end(), keys[c],
+                               [](const auto& e, std::uint64_t k) { return e.first < k; });
+    if (it != entries_.end() && it->first == keys[c]) {
+      lambda[c] = it->second;
+      ++found;
+    } else {
+      lambda[c] = 0;
+    }
+  }
+  return found;
+}
+
+}  // namespace frazil::particles::contact

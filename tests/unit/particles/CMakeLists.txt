@@ -1,0 +1,6 @@
+frazil_add_test(NAME test_particles_store LABEL unit SOURCES test_particles_store.cpp LIBS frazil_particles)
+frazil_add_test(NAME test_particles_forces LABEL unit SOURCES test_particles_forces.cpp LIBS frazil_particles)
+frazil_add_test(NAME test_particles_integrators LABEL unit SOURCES test_particles_integrators.cpp LIBS frazil_particles)
+frazil_add_test(NAME test_particles_neighbour LABEL unit SOURCES test_particles_neighbour.cpp LIBS frazil_particles)
+frazil_add_test(NAME test_particles_contact LABEL unit SOURCES test_particles_contact.cpp LIBS frazil_particles)
+frazil_add_test(NAME test_particles_boundary LABEL unit SOURCES test_particles_boundary.cpp LIBS frazil_particles)
