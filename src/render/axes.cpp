@@ -79,7 +79,7 @@ TickFormat tick_format(const std::vector<double>& ticks) {
   if (step == 0.0) step = max_abs > 0.0 ? max_abs : 1.0;
   if (max_abs > 0.0) {
     const int e = static_cast<int>(std::floor(std::log10(max_abs)));
-    if (e >= 5 || e <= -4) {
+    if (e >= 5 || e <= -3) {
       f.scale = std::pow(10.0, e);
       f.factor = "×10" + superscript(e);
     }

@@ -5,8 +5,8 @@
 // Ticks follow the classic 1-2-5 rule (P. S. Heckbert, "Nice numbers for graph labels",
 // Graphics Gems, 1990): the step is 1, 2 or 5 times a power of ten, the smallest such step that
 // gives at most max_ticks ticks in the range. Tick labels show the digits the step needs; when
-// the magnitudes are very large or small (|exponent| >= 4) the values are shown scaled and the
-// axis label carries the factor, e.g. "Contact force [×10⁻⁵ N]".
+// the magnitudes are very large or small (exponent >= 5 or <= -3) the values are shown scaled and
+// the axis label carries the factor, e.g. "Contact force [×10⁻⁵ N]".
 
 #include <optional>
 #include <string>

@@ -6,6 +6,67 @@
 
 namespace frazil::render {
 
+namespace {
+
+struct LegendMetrics {
+  double pad, sample, row_h;
+  PixelRect box;
+};
+
+LegendMetrics legend_metrics(Canvas& canvas, const PixelRect& frame,
+                             const std::vector<LegendEntry>& entries, Corner corner,
+                             const std::string& heading) {
+  const double pt = canvas.pt();
+  const TextStyle ts = canvas.font(1.0);
+  LegendMetrics m{};
+  m.pad = 4.0 * pt;
+  m.sample = 18.0 * pt;
+  double text_w = heading.empty() ? 0.0 : canvas.text_width(heading, ts);
+  double max_symbol = 0.0;
+  for (const auto& e : entries) {
+    text_w = std::max(text_w, m.sample + 4.0 * pt + canvas.text_width(e.label, ts));
+    max_symbol = std::max(max_symbol, e.width_pt * pt);
+  }
+  m.row_h = std::max(canvas.text_height(ts) * 1.9, max_symbol + 2.0 * pt);
+  const double n_rows = static_cast<double>(entries.size()) + (heading.empty() ? 0.0 : 1.0);
+  m.box = {0.0, 0.0, text_w + 2.0 * m.pad, n_rows * m.row_h + 2.0 * m.pad - 0.3 * m.row_h};
+  const double margin = 6.0 * pt;
+  const bool left = corner == Corner::top_left || corner == Corner::bottom_left;
+  const bool top = corner == Corner::top_left || corner == Corner::top_right;
+  m.box.x = left ? frame.x + margin : frame.right() - margin - m.box.w;
+  m.box.y = top ? frame.y + margin : frame.bottom() - margin - m.box.h;
+  return m;
+}
+
+}  // namespace
+
+PixelRect legend_box(Canvas& canvas, const PixelRect& frame,
+                     const std::vector<LegendEntry>& entries, Corner corner,
+                     const std::string& heading) {
+  return legend_metrics(canvas, frame, entries, corner, heading).box;
+}
+
+Corner least_covered_corner(Canvas& canvas, const PixelRect& frame,
+                            const std::vector<LegendEntry>& entries,
+                            const std::vector<std::array<double, 2>>& points,
+                            const std::string& heading) {
+  Corner best = Corner::top_right;
+  std::size_t best_count = static_cast<std::size_t>(-1);
+  for (Corner c :
+       {Corner::top_right, Corner::top_left, Corner::bottom_right, Corner::bottom_left}) {
+    const PixelRect b = legend_box(canvas, frame, entries, c, heading);
+    std::size_t n = 0;
+    for (const auto& p : points) {
+      n += p[0] >= b.x && p[0] <= b.right() && p[1] >= b.y && p[1] <= b.bottom();
+    }
+    if (n < best_count) {
+      best_count = n;
+      best = c;
+    }
+  }
+  return best;
+}
+
 PixelRect draw_legend(Canvas& canvas, const PixelRect& frame,
                       const std::vector<LegendEntry>& entries, Corner corner,
                       const std::string& heading) {
@@ -13,23 +74,11 @@ PixelRect draw_legend(Canvas& canvas, const PixelRect& frame,
   cairo_t* cr = canvas.cr();
   const double pt = canvas.pt();
   const TextStyle ts = canvas.font(1.0);
-  const double row = std::max(canvas.text_height(ts) * 1.9, 0.0);
-  const double pad = 4.0 * pt;
-  const double sample = 18.0 * pt;
-  double text_w = heading.empty() ? 0.0 : canvas.text_width(heading, ts);
-  double max_symbol = 0.0;
-  for (const auto& e : entries) {
-    text_w = std::max(text_w, sample + 4.0 * pt + canvas.text_width(e.label, ts));
-    max_symbol = std::max(max_symbol, e.width_pt * pt);
-  }
-  const double row_h = std::max(row, max_symbol + 2.0 * pt);
-  const double n_rows = static_cast<double>(entries.size()) + (heading.empty() ? 0.0 : 1.0);
-  PixelRect box{0.0, 0.0, text_w + 2.0 * pad, n_rows * row_h + 2.0 * pad - 0.3 * row_h};
-  const double margin = 6.0 * pt;
-  const bool left = corner == Corner::top_left || corner == Corner::bottom_left;
-  const bool top = corner == Corner::top_left || corner == Corner::top_right;
-  box.x = left ? frame.x + margin : frame.right() - margin - box.w;
-  box.y = top ? frame.y + margin : frame.bottom() - margin - box.h;
+  const LegendMetrics lm = legend_metrics(canvas, frame, entries, corner, heading);
+  const double pad = lm.pad;
+  const double sample = lm.sample;
+  const double row_h = lm.row_h;
+  const PixelRect box = lm.box;
 
   cairo_rectangle(cr, box.x, box.y, box.w, box.h);
   canvas.set_colour(kWhite, 0.9);

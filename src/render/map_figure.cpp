@@ -75,7 +75,10 @@ Margins margins_of(Canvas& canvas, const MapFigure& fig, const Domain& d) {
   m.top = 2.6 * canvas.text_height(canvas.font(1.25)) + 6.0 * pt;
   m.bottom = 6.0 * pt + 2.0 * canvas.text_height(ts) + 1.6 * canvas.text_height(canvas.font(1.1)) +
              8.0 * pt;
-  m.right = 10.0 * pt;
+  // Room for half of the last x tick label, which is centred on the frame's right edge.
+  const std::vector<double> xt = nice_ticks(d.x, 8);
+  const TickFormat xf = tick_format(xt);
+  m.right = std::max(10.0 * pt, 0.5 * canvas.text_width(xf.format(xt.back()), ts) + 4.0 * pt);
   if (const auto range = colour_range_of(fig)) {
     m.right = 8.0 * pt + 9.0 * pt + colorbar_label_width(canvas, *range) + 6.0 * pt;
   }
@@ -155,8 +158,25 @@ MapLayout draw_map(Canvas& canvas, const PixelRect& cell, const MapFigure& fig) 
     }
   }
   if (fig.network && fig.network->size() > 0) {
-    draw_legend(canvas, axes.frame(), force_legend(f_scale, fig.network_style), fig.legend_corner,
-                "Contact force");
+    const std::vector<LegendEntry> entries = force_legend(f_scale, fig.network_style);
+    Corner corner = Corner::top_right;
+    if (fig.legend_corner) {
+      corner = *fig.legend_corner;
+    } else {
+      std::vector<std::array<double, 2>> pts;
+      if (fig.particles) {
+        for (const auto& c : fig.particles->centre) pts.push_back({axes.px(c[0]), axes.py(c[1])});
+      }
+      for (std::size_t i = 0; i < fig.network->size(); ++i) {
+        for (double w : {0.0, 0.5, 1.0}) {
+          const auto& a = fig.network->a[i];
+          const auto& b = fig.network->b[i];
+          pts.push_back({axes.px(a[0] + w * (b[0] - a[0])), axes.py(a[1] + w * (b[1] - a[1]))});
+        }
+      }
+      corner = least_covered_corner(canvas, axes.frame(), entries, pts, "Contact force");
+    }
+    draw_legend(canvas, axes.frame(), entries, corner, "Contact force");
   }
   return layout;
 }

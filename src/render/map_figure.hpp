@@ -39,7 +39,7 @@ struct MapFigure {
   ParticleStyle particle_style;
   const ForceNetwork* network = nullptr;
   NetworkStyle network_style;
-  Corner legend_corner = Corner::top_right;
+  std::optional<Corner> legend_corner;  // default: the corner hiding the fewest particles/contacts
 };
 
 // Where a map was drawn, for callers and tests: the data-to-pixel transform and the colour bar.

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 #include "core/error.hpp"
@@ -133,12 +132,11 @@ std::vector<LegendEntry> force_legend(double f_scale, const NetworkStyle& style)
   ticks.erase(std::remove_if(ticks.begin(), ticks.end(), [](double t) { return t <= 0.0; }),
               ticks.end());
   if (ticks.empty()) ticks.push_back(f_scale);
+  const TickFormat tf = tick_format(ticks);
   std::vector<LegendEntry> entries;
   for (double t : ticks) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.3g %s", t, style.unit.c_str());
     LegendEntry e;
-    e.label = buf;
+    e.label = tf.format(t) + (tf.factor.empty() ? "" : " " + tf.factor) + " " + style.unit;
     e.colour = style.colour;
     e.symbol = LegendSymbol::bar;
     e.width_pt = style.max_width_pt * t / f_scale;

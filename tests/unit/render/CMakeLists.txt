@@ -2,3 +2,9 @@ frazil_add_test(NAME test_render_colormap LABEL unit SOURCES test_render_colorma
                 LIBS frazil_render)
 frazil_add_test(NAME test_render_field_map LABEL unit SOURCES test_render_field_map.cpp
                 LIBS frazil_render)
+frazil_add_test(NAME test_render_particles LABEL unit SOURCES test_render_particles.cpp
+                LIBS frazil_render)
+frazil_add_test(NAME test_render_series LABEL unit SOURCES test_render_series.cpp
+                LIBS frazil_render)
+frazil_add_test(NAME test_render_run_figures LABEL unit SOURCES test_render_run_figures.cpp
+                LIBS frazil_render)
