@@ -8,3 +8,5 @@ frazil_add_test(NAME test_mls_stencil LABEL unit
   SOURCES test_mls_stencil.cpp LIBS frazil_mls)
 frazil_add_test(NAME test_mls_operator LABEL unit
   SOURCES test_mls_operator.cpp LIBS frazil_mls)
+frazil_add_test(NAME test_mls_averaged_basis LABEL unit
+  SOURCES test_mls_averaged_basis.cpp LIBS frazil_mls)

@@ -1,0 +1,1 @@
+frazil_add_bench(bench_mls SOURCES bench_mls.cpp LIBS frazil_mls)
