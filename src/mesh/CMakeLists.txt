@@ -11,5 +11,6 @@ add_library(frazil_mesh
   generators/grid_lines.cpp
   generators/channel_2d.cpp
   generators/box_3d.cpp
+  point_locator.cpp
 )
-target_link_libraries(frazil_mesh PUBLIC frazil_core PRIVATE frazil_options)
+target_link_libraries(frazil_mesh PUBLIC frazil_core PRIVATE nanoflann::nanoflann frazil_options)
