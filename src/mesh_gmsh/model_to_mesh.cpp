@@ -1,0 +1,456 @@
+// Current Gmsh model -> frazil mesh (model_to_mesh.hpp).
+
+#include "mesh_gmsh/model_to_mesh.hpp"
+
+#include <gmsh.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <span>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "core/error.hpp"
+#include "mesh/cell_builder.hpp"
+
+namespace frazil::mesh_gmsh::detail {
+
+namespace {
+
+using mesh::CellType;
+using Tag = std::size_t;
+
+// First-order Gmsh element types frazil takes (Gmsh manual, "MSH file format": 1 line,
+// 2 triangle, 3 quadrangle, 4 tetrahedron, 5 hexahedron, 6 prism, 7 pyramid, 15 point).
+struct TypeInfo {
+  int dim;
+  int n_nodes;
+  CellType cell;
+};
+std::optional<TypeInfo> supported_type(int type) {
+  switch (type) {
+    case 1:
+      return TypeInfo{1, 2, CellType::polygon};
+    case 2:
+      return TypeInfo{2, 3, CellType::triangle};
+    case 3:
+      return TypeInfo{2, 4, CellType::quad};
+    case 4:
+      return TypeInfo{3, 4, CellType::tetra};
+    case 5:
+      return TypeInfo{3, 8, CellType::hexahedron};
+    case 6:
+      return TypeInfo{3, 6, CellType::wedge};
+    case 7:
+      return TypeInfo{3, 5, CellType::pyramid};
+    case 15:
+      return TypeInfo{0, 1, CellType::polygon};
+    default:
+      return std::nullopt;
+  }
+}
+
+std::string type_name(int type) {
+  std::string name = "unknown";
+  try {
+    int dim = 0, order = 0, n_nodes = 0, n_primary = 0;
+    std::vector<double> local;
+    gmsh::model::mesh::getElementProperties(type, name, dim, order, n_nodes, local, n_primary);
+  } catch (...) {
+    name = "unknown";
+  }
+  return "'" + name + "' (Gmsh element type " + std::to_string(type) + ")";
+}
+
+constexpr Index kPad = std::numeric_limits<Index>::max();
+using FaceKey = std::array<Index, 4>;
+struct FaceKeyHash {
+  std::size_t operator()(const FaceKey& k) const {
+    std::size_t h = 1469598103934665603ull;
+    for (Index v : k)
+      h = (h ^ static_cast<std::size_t>(static_cast<std::uint32_t>(v))) * 1099511628211ull;
+    return h;
+  }
+};
+FaceKey key_of(std::span<const Index> pts) {
+  FaceKey k{kPad, kPad, kPad, kPad};
+  std::copy(pts.begin(), pts.end(), k.begin());
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+// A dimension d-1 physical group and what it becomes.
+struct Group {
+  std::string name;
+  std::optional<PatchSpec> spec;
+  Index patch = kInvalidIndex;
+  Index zone = kInvalidIndex;
+};
+// Where a hashed face came from.
+struct FaceRef {
+  Index group;
+  Tag element;
+  int entity;
+};
+
+// The fluid cells as read from Gmsh, before orientation.
+struct RawCells {
+  std::vector<int> type;
+  std::vector<Tag> element;
+  std::vector<int> entity;
+  std::vector<Index> offset{0};
+  std::vector<Tag> nodes;
+};
+
+class Converter {
+ public:
+  explicit Converter(const ModelToMeshOptions& o) : opt_(o) {}
+
+  mesh::Mesh run() {
+    check_types_and_dimension();
+    read_cells(fluid_entities());
+    number_nodes();
+    build_cells();
+    read_groups();
+    return build();
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& message) const {
+    throw InputError(message, SourceLocation{opt_.source});
+  }
+  std::string entity_text(int dim, int tag) const {
+    return "entity (dimension " + std::to_string(dim) + ", tag " + std::to_string(tag) + ")";
+  }
+
+  void check_types_and_dimension() {
+    std::vector<int> types;
+    gmsh::model::mesh::getElementTypes(types, -1, -1);
+    dim_ = -1;
+    for (int t : types) {
+      const auto info = supported_type(t);
+      if (!info) {
+        fail("element type " + type_name(t) +
+             " is not supported; frazil takes first-order triangles and quadrangles (2D), "
+             "tetrahedra, hexahedra, prisms and pyramids (3D)");
+      }
+      dim_ = std::max(dim_, info->dim);
+    }
+    if (dim_ < 2) {
+      std::string found;
+      for (int t : types) found += (found.empty() ? "" : ", ") + type_name(t);
+      fail("no 2D or 3D elements (cells) in the mesh" +
+           (found.empty() ? std::string(" (no elements at all)") : " (only " + found + ")"));
+    }
+  }
+
+  std::string group_name(int dim, int tag) const {
+    std::string name;
+    gmsh::model::getPhysicalName(dim, tag, name);
+    return name.empty() ? "group_" + std::to_string(tag) : name;
+  }
+
+  std::vector<int> fluid_entities() {
+    gmsh::vectorpair groups;
+    gmsh::model::getPhysicalGroups(groups, dim_);
+    std::vector<int> entities;
+    int chosen = -1;
+    if (!opt_.fluid_region.empty()) {
+      for (const auto& [d, tag] : groups) {
+        if (group_name(d, tag) == opt_.fluid_region) chosen = tag;
+      }
+      if (chosen < 0) {
+        fail("no physical group '" + opt_.fluid_region + "' of dimension " + std::to_string(dim_) +
+             " (the fluid region); groups: " + group_list(groups));
+      }
+    } else if (groups.size() == 1) {
+      chosen = groups[0].second;
+    } else if (groups.size() > 1) {
+      fail("several physical groups of dimension " + std::to_string(dim_) + " (" +
+           group_list(groups) + "); choose the fluid region");
+    }
+    if (chosen >= 0) {
+      gmsh::model::getEntitiesForPhysicalGroup(dim_, chosen, entities);
+    } else {
+      gmsh::vectorpair all;
+      gmsh::model::getEntities(all, dim_);
+      for (const auto& dt : all) entities.push_back(dt.second);
+    }
+    std::sort(entities.begin(), entities.end());
+    entities.erase(std::unique(entities.begin(), entities.end()), entities.end());
+    return entities;
+  }
+  std::string group_list(const gmsh::vectorpair& groups) const {
+    std::string s;
+    for (const auto& [d, tag] : groups) s += (s.empty() ? "'" : ", '") + group_name(d, tag) + "'";
+    return s.empty() ? "none" : s;
+  }
+
+  void read_cells(const std::vector<int>& entities) {
+    for (int e : entities) {
+      std::vector<int> types;
+      std::vector<std::vector<Tag>> elems, nodes;
+      gmsh::model::mesh::getElements(types, elems, nodes, dim_, e);
+      for (std::size_t i = 0; i < types.size(); ++i) {
+        const TypeInfo info = *supported_type(types[i]);
+        const std::size_t n = static_cast<std::size_t>(info.n_nodes);
+        if (nodes[i].size() != elems[i].size() * n) {
+          fail("inconsistent element data in " + entity_text(dim_, e));
+        }
+        for (std::size_t k = 0; k < elems[i].size(); ++k) {
+          raw_.type.push_back(types[i]);
+          raw_.element.push_back(elems[i][k]);
+          raw_.entity.push_back(e);
+          raw_.nodes.insert(raw_.nodes.end(), nodes[i].begin() + static_cast<std::ptrdiff_t>(k * n),
+                            nodes[i].begin() + static_cast<std::ptrdiff_t>((k + 1) * n));
+          raw_.offset.push_back(static_cast<Index>(raw_.nodes.size()));
+        }
+      }
+    }
+    if (raw_.type.empty())
+      fail("the fluid region has no elements of dimension " + std::to_string(dim_));
+  }
+
+  // Compact point ids in increasing node tag; coordinates from Gmsh.
+  void number_nodes() {
+    used_ = raw_.nodes;
+    std::sort(used_.begin(), used_.end());
+    used_.erase(std::unique(used_.begin(), used_.end()), used_.end());
+    std::vector<Tag> tags;
+    std::vector<double> coord, param;
+    gmsh::model::mesh::getNodes(tags, coord, param, -1, -1, false, false);
+    std::unordered_map<Tag, std::size_t> where;
+    where.reserve(tags.size());
+    for (std::size_t i = 0; i < tags.size(); ++i) where.emplace(tags[i], i);
+    points_.resize(used_.size());
+    Real scale = 0.0;
+    for (std::size_t p = 0; p < used_.size(); ++p) {
+      const auto it = where.find(used_[p]);
+      if (it == where.end()) {
+        const std::size_t c = first_cell_with_node(used_[p]);
+        fail("element " + std::to_string(raw_.element[c]) + " of " +
+             entity_text(dim_, raw_.entity[c]) + " refers to node " + std::to_string(used_[p]) +
+             ", which is not defined");
+      }
+      const double* x = coord.data() + 3 * it->second;
+      points_[p] = Vec3(x[0], x[1], x[2]);
+      scale = std::max(scale, points_[p].cwiseAbs().maxCoeff());
+    }
+    if (dim_ == 2) {
+      for (std::size_t p = 0; p < used_.size(); ++p) {
+        if (std::abs(points_[p].z()) > 1e-12 * std::max(scale, Real(1e-300))) {
+          fail("a 2D mesh must lie in the plane z = 0; node " + std::to_string(used_[p]) +
+               " has z = " + std::to_string(points_[p].z()));
+        }
+        points_[p].z() = 0.0;
+      }
+    }
+  }
+  std::size_t first_cell_with_node(Tag node) const {
+    for (std::size_t c = 0; c < raw_.type.size(); ++c) {
+      for (Index k = raw_.offset[c]; k < raw_.offset[c + 1]; ++k) {
+        if (raw_.nodes[k] == node) return c;
+      }
+    }
+    return 0;
+  }
+  Index compact(Tag tag) const {
+    const auto it = std::lower_bound(used_.begin(), used_.end(), tag);
+    if (it == used_.end() || *it != tag) return kInvalidIndex;
+    return static_cast<Index>(it - used_.begin());
+  }
+
+  // Orientation and node order (model_to_mesh.hpp, step 3).
+  void build_cells() {
+    std::vector<Index> p;
+    for (std::size_t c = 0; c < raw_.type.size(); ++c) {
+      p.clear();
+      for (Index k = raw_.offset[c]; k < raw_.offset[c + 1]; ++k)
+        p.push_back(compact(raw_.nodes[k]));
+      const TypeInfo info = *supported_type(raw_.type[c]);
+      auto x = [&](int i) -> const Vec3& { return points_[p[i]]; };
+      if (dim_ == 2) {
+        Real area2 = 0.0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+          const Vec3& a = points_[p[i]];
+          const Vec3& b = points_[p[(i + 1) % p.size()]];
+          area2 += a.x() * b.y() - b.x() * a.y();
+        }
+        if (area2 < 0.0) std::reverse(p.begin(), p.end());
+      } else {
+        const bool quad_base = info.cell == CellType::hexahedron || info.cell == CellType::pyramid;
+        const int n_base = quad_base ? 4 : 3;
+        const Vec3 normal = quad_base ? Vec3((x(2) - x(0)).cross(x(3) - x(1)))
+                                      : Vec3((x(1) - x(0)).cross(x(2) - x(0)));
+        Vec3 base = Vec3::Zero(), rest = Vec3::Zero();
+        for (int i = 0; i < n_base; ++i) base += x(i);
+        for (int i = n_base; i < info.n_nodes; ++i) rest += x(i);
+        base /= n_base;
+        rest /= (info.n_nodes - n_base);
+        const bool positive = normal.dot(rest - base) >= 0.0;
+        auto permute = [&p](std::initializer_list<int> order) {
+          std::vector<Index> q;
+          for (int i : order) q.push_back(p[i]);
+          p = q;
+        };
+        switch (info.cell) {
+          case CellType::tetra:
+            if (!positive) permute({0, 2, 1, 3});
+            break;
+          case CellType::hexahedron:
+            if (!positive) permute({0, 3, 2, 1, 4, 7, 6, 5});
+            break;
+          case CellType::pyramid:
+            if (!positive) permute({0, 3, 2, 1, 4});
+            break;
+          case CellType::wedge:
+            if (positive) permute({0, 2, 1, 3, 5, 4});  // Gmsh prism -> VTK wedge
+            break;
+          default:
+            break;
+        }
+      }
+      cells_.add(info.cell, std::span<const Index>(p));
+    }
+  }
+
+  // Hash every d-1 element of a physical group that touches the fluid (step 4).
+  void read_groups() {
+    gmsh::vectorpair groups;
+    gmsh::model::getPhysicalGroups(groups, dim_ - 1);
+    for (const auto& [d, tag] : groups) {
+      const std::string name = group_name(d, tag);
+      const Index g = static_cast<Index>(groups_.size());
+      groups_.push_back({name, resolve_spec(opt_.groups, name)});
+      bool touches = false;
+      std::vector<int> entities;
+      gmsh::model::getEntitiesForPhysicalGroup(d, tag, entities);
+      for (int e : entities) {
+        std::vector<int> types;
+        std::vector<std::vector<Tag>> elems, nodes;
+        gmsh::model::mesh::getElements(types, elems, nodes, d, e);
+        for (std::size_t i = 0; i < types.size(); ++i) {
+          const std::size_t n = static_cast<std::size_t>(supported_type(types[i])->n_nodes);
+          std::array<Index, 4> pts{};
+          for (std::size_t k = 0; k < elems[i].size(); ++k) {
+            bool in_fluid = true;
+            for (std::size_t j = 0; j < n; ++j) {
+              pts[j] = compact(nodes[i][k * n + j]);
+              in_fluid = in_fluid && pts[j] != kInvalidIndex;
+            }
+            if (!in_fluid) continue;
+            touches = true;
+            const FaceKey key = key_of(std::span<const Index>(pts.data(), n));
+            const auto [it, inserted] = faces_.emplace(key, FaceRef{g, elems[i][k], e});
+            if (!inserted && it->second.group != g) {
+              fail("element " + std::to_string(elems[i][k]) + " of physical group '" + name +
+                   "' and element " + std::to_string(it->second.element) + " of group '" +
+                   groups_[it->second.group].name +
+                   "' are the same face; a face may be in one "
+                   "group only");
+            }
+          }
+        }
+      }
+      Group& grp = groups_.back();
+      if (!touches || !grp.spec) continue;
+      if (grp.spec->is_zone()) {
+        grp.zone = static_cast<Index>(zones_.size());
+        zones_.push_back({name, grp.spec->zone_role, {}});
+      } else {
+        grp.patch = static_cast<Index>(patches_.size());
+        patches_.push_back({name, grp.spec->kind, grp.spec->interaction, 0, 0});
+      }
+    }
+  }
+
+  std::string face_text(std::span<const Index> fp) const {
+    std::string s = "face (nodes";
+    for (Index p : fp) {
+      s.push_back(' ');
+      s.append(std::to_string(used_[p]));
+    }
+    s.push_back(')');
+    return s;
+  }
+  std::string owner_text(std::span<const Index> fp) const {
+    for (Index c = 0; c < cells_.size(); ++c) {
+      const auto begin = cells_.points.begin() + cells_.offset[c];
+      const auto end = cells_.points.begin() + cells_.offset[c + 1];
+      if (std::all_of(fp.begin(), fp.end(),
+                      [&](Index p) { return std::find(begin, end, p) != end; })) {
+        return "element " + std::to_string(raw_.element[c]) + " of " +
+               entity_text(dim_, raw_.entity[c]);
+      }
+    }
+    return "an element";
+  }
+  std::string element_text(const FaceRef& ref) const {
+    return "element " + std::to_string(ref.element) + " of " + entity_text(dim_ - 1, ref.entity);
+  }
+  [[noreturn]] void fail_unknown_kind(const Group& g, const FaceRef& ref) const {
+    fail("physical group '" + g.name + "' (" + element_text(ref) +
+         ") has no known kind: its name does not start with inlet, outlet, wall, symmetry or "
+         "filter, and no mapping for it was given");
+  }
+
+  mesh::Mesh build() {
+    auto boundary = [this](std::span<const Index> fp) -> Index {
+      const auto it = faces_.find(key_of(fp));
+      if (it == faces_.end()) {
+        fail("boundary " + face_text(fp) + " of " + owner_text(fp) +
+             " is in no physical group; every boundary face must belong to a patch group");
+      }
+      const Group& g = groups_[it->second.group];
+      if (!g.spec) fail_unknown_kind(g, it->second);
+      if (g.zone != kInvalidIndex) {
+        fail("face zone group '" + g.name + "' has a face on the boundary (" +
+             element_text(it->second) + "); a zone must be made of internal faces");
+      }
+      return g.patch;
+    };
+    auto zone = [this](std::span<const Index> fp) -> Index {
+      const auto it = faces_.find(key_of(fp));
+      if (it == faces_.end()) return kInvalidIndex;
+      const Group& g = groups_[it->second.group];
+      if (!g.spec) fail_unknown_kind(g, it->second);
+      if (g.patch != kInvalidIndex) {
+        fail("patch group '" + g.name + "' has an internal face (" + element_text(it->second) +
+             "); a patch must lie on the boundary (use a name starting with 'filter', or map it "
+             "to a zone, for internal faces)");
+      }
+      return g.zone;
+    };
+    try {
+      return mesh::build_mesh_from_cells(dim_, std::move(points_), cells_, std::move(patches_),
+                                         boundary, std::move(zones_), zone);
+    } catch (const InputError& e) {
+      if (!e.where().file.empty()) throw;
+      fail(e.message() + " (cell ids count the fluid elements in file order from 0)");
+    }
+  }
+
+  const ModelToMeshOptions& opt_;
+  int dim_ = -1;
+  RawCells raw_;
+  std::vector<Tag> used_;  // compact point id -> Gmsh node tag
+  std::vector<Vec3> points_;
+  mesh::CellList cells_;
+  std::vector<Group> groups_;
+  std::vector<mesh::Patch> patches_;
+  std::vector<mesh::FaceZone> zones_;
+  std::unordered_map<FaceKey, FaceRef, FaceKeyHash> faces_;
+};
+
+}  // namespace
+
+mesh::Mesh model_to_mesh(const ModelToMeshOptions& options) {
+  return Converter(options).run();
+}
+
+}  // namespace frazil::mesh_gmsh::detail

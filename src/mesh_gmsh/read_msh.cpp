@@ -1,0 +1,72 @@
+// .msh reader (read_msh.hpp): header check, then Gmsh's reader, then model_to_mesh.
+
+#include "mesh_gmsh/read_msh.hpp"
+
+#include <gmsh.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "mesh_gmsh/model_to_mesh.hpp"
+#include "mesh_gmsh/session.hpp"
+
+namespace frazil::mesh_gmsh {
+
+namespace {
+
+// Checks what Gmsh would not: the file exists, is named *.msh (Gmsh picks its reader by
+// extension and would run anything else as a .geo script) and starts with a $MeshFormat
+// section of version 4.1 or 2.2 (Gmsh manual, "MSH file format").
+void check_header(const std::filesystem::path& file) {
+  const SourceLocation where{file.string()};
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    throw InputError("mesh file not found (or not a regular file)", where);
+  }
+  if (file.extension() != ".msh") {
+    throw InputError("a Gmsh mesh file must have the extension .msh", where);
+  }
+  std::ifstream in(file, std::ios::binary);
+  std::string first, second;
+  if (!in || !std::getline(in, first)) throw InputError("cannot read the file (empty?)", where);
+  if (!first.empty() && first.back() == '\r') first.pop_back();
+  if (first != "$MeshFormat") {
+    throw InputError("not a Gmsh .msh file: the first line is not '$MeshFormat'",
+                     SourceLocation{file.string(), 1});
+  }
+  std::getline(in, second);
+  std::istringstream fields(second);
+  std::string version;
+  int file_type = -1, data_size = 0;
+  fields >> version >> file_type >> data_size;
+  if (!fields || (file_type != 0 && file_type != 1)) {
+    throw InputError("malformed $MeshFormat line '" + second + "'",
+                     SourceLocation{file.string(), 2});
+  }
+  if (version != "4.1" && version != "2.2") {
+    throw InputError("unsupported .msh format version " + version +
+                         " (frazil reads 4.1 ASCII or binary, and 2.2 ASCII)",
+                     SourceLocation{file.string(), 2});
+  }
+  if (version == "2.2" && file_type != 0) {
+    throw InputError("binary .msh version 2.2 is not supported (use 4.1 binary or 2.2 ASCII)",
+                     SourceLocation{file.string(), 2});
+  }
+}
+
+}  // namespace
+
+mesh::Mesh read_msh(const std::filesystem::path& file, const MshReadOptions& options) {
+  check_header(file);
+  const SourceLocation where{file.string()};
+  detail::GmshSession session;
+  auto fail = [&where](const std::string& message) -> void {
+    throw InputError("Gmsh cannot read the mesh: " + message, where);
+  };
+  detail::call_gmsh([&] { gmsh::open(file.string()); }, fail);
+  detail::ModelToMeshOptions convert{file.string(), options.groups, options.fluid_region};
+  return detail::call_gmsh([&] { return detail::model_to_mesh(convert); }, fail);
+}
+
+}  // namespace frazil::mesh_gmsh

@@ -1,0 +1,56 @@
+#pragma once
+// A scoped Gmsh API session (internal to mesh_gmsh).
+//
+// Gmsh keeps one global model, so sessions are serialised by a process-wide mutex: one
+// GmshSession at a time, the others wait. The session initialises Gmsh without reading the
+// user's configuration files, switches terminal output off (General.Terminal = 0, so Gmsh never
+// writes to stdout/stderr), makes errors throw (General.AbortOnError = 2) and records Gmsh's
+// log, so that a failure can be reported with Gmsh's own last error message.
+// Gmsh's C++ API (4.8) throws std::string on error; call_gmsh turns that, or any other
+// exception from inside Gmsh, into the frazil exception the caller chooses.
+
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+namespace frazil::mesh_gmsh::detail {
+
+class GmshSession {
+ public:
+  GmshSession();
+  ~GmshSession();
+  GmshSession(const GmshSession&) = delete;
+  GmshSession& operator=(const GmshSession&) = delete;
+
+  // Gmsh's last error message ("" if none).
+  static std::string last_error();
+
+ private:
+  std::unique_lock<std::mutex> lock_;
+};
+
+// Runs f; if Gmsh throws, calls fail(Gmsh's message), which must throw the frazil exception
+// wanted. Exceptions that are already frazil errors (std::runtime_error subclasses thrown by
+// our own code inside f) pass through unchanged.
+template <class F, class Fail>
+decltype(auto) call_gmsh(F&& f, Fail&& fail) {
+  try {
+    return std::invoke(std::forward<F>(f));
+  } catch (const std::string& message) {
+    fail(message);
+  } catch (const char* message) {
+    fail(std::string(message));
+  } catch (const std::runtime_error&) {
+    throw;
+  } catch (const std::exception& e) {
+    fail(std::string(e.what()));
+  } catch (...) {
+    const std::string last = GmshSession::last_error();
+    fail(last.empty() ? std::string("Gmsh failed") : last);
+  }
+  throw std::logic_error("call_gmsh: fail() returned");
+}
+
+}  // namespace frazil::mesh_gmsh::detail
