@@ -1,0 +1,18 @@
+# frazil_coupling: two-way coupling of the fluid and the particles (method.md §4) and the
+# paper's filter-clogging case (Marechal et al. 2014 §4).
+add_library(frazil_coupling
+  particle_measure.cpp
+  smoothing.cpp
+  solid_fraction.cpp
+  interpolation.cpp
+  drag_adapter.cpp
+  momentum_exchange.cpp
+  injection.cpp
+  coupled_fluid_provider.cpp
+  coupling_params.cpp
+  coupled_step.cpp
+  deposit_monitor.cpp
+  filter_case.cpp
+)
+target_link_libraries(frazil_coupling PUBLIC frazil_core frazil_mesh frazil_fluid frazil_particles
+                      PRIVATE frazil_options)

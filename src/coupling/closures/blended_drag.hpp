@@ -1,0 +1,72 @@
+#pragma once
+// Consistent-mode per-particle drag coefficient k_p (method.md §3.2, §4.5), pure functions.
+//
+// Dense-bed exchange coefficients per unit mixture volume (Gidaspow 1994), alpha = solid
+// fraction the closure sees, eps = 1 - alpha, s = |U - v_p| the slip with the superficial
+// cell velocity U, d the particle diameter:
+//   Ergun:  beta_E  = 150 alpha^2 mu/(eps d^2) + 1.75 alpha rho s / d
+//   Wen–Yu: beta_WY = 3/4 C_D alpha eps rho s eps^(-2.65) / d,
+//           C_D = 24/Re_eps (1 + 0.15 Re_eps^0.687) (Re_eps < 1000), 0.44 above,
+//           Re_eps = eps rho s d / mu
+//   blend (Lu Huilin & Gidaspow 2003): phi = 1/2 + arctan(262.5 (alpha - 0.2))/pi,
+//           beta = (1 - phi) beta_WY + phi beta_E.
+// frazil's fluid equations are single-phase in U (grad p not multiplied by eps), so the
+// per-particle coefficient (F_p = k_p (U(x_p) - v_p)) that makes a fixed bed obey Ergun is
+//   k_p = (V_p/alpha) beta/(1 - alpha)^2,
+// i.e. Ergun branch k_E = (V_p/alpha_g) [mu/K + c_F rho s], 1/K = 150 alpha^2/(d^2 eps^3),
+// c_F = 1.75 alpha/(eps^3 d); Wen–Yu branch (alpha cancelled analytically, no 1/Re):
+//   k_WY = V_p 18 mu f eps^(-4.65) / d^2,  f = 1 + 0.15 Re_eps^0.687  (Re_eps < 1000)
+//   k_WY = V_p (3/4) 0.44 rho s eps^(-3.65) / d                       (Re_eps >= 1000)
+// which tends to Schiller–Naumann 3 pi mu d f as alpha -> 0.
+//
+// 2D (method.md §4.2): alpha_g is the geometric (area) fraction, the one whose cell sum of
+// particle areas is alpha_g V_c, and alpha the mapped 3D fraction the closure is calibrated
+// on; then the force per unit depth of the cell's particles, sum k_p U 3/(4 r_p), equals
+// V_c (mu/K(alpha) + c_F rho U) U exactly. In 3D alpha_g = alpha.
+
+#include <cmath>
+
+#include "core/types.hpp"
+#include "coupling/closures/porous_resistance.hpp"
+
+namespace frazil::coupling {
+
+struct BlendedDragInput {
+  Real volume = 0;      // V_p, sphere (dynamic) volume, m^3
+  Real diameter = 0;    // d, m
+  Real alpha_geom = 0;  // alpha_g, geometric fraction at the particle (area in 2D)
+  Real alpha = 0;       // closure fraction (mapped in 2D)
+  Real slip = 0;        // |U - v_p|, m/s
+  Real rho = 0;         // fluid density, kg/m^3
+  Real mu = 0;          // carrier viscosity, Pa s
+};
+
+inline Real huilin_gidaspow_switch(Real alpha) {
+  return 0.5 + std::atan(262.5 * (alpha - 0.2)) / 3.14159265358979323846;
+}
+
+inline Real wen_yu_k(const BlendedDragInput& in) {
+  const Real eps = 1 - in.alpha;
+  const Real re = eps * in.rho * in.slip * in.diameter / in.mu;
+  if (re < 1000) {
+    const Real f = 1 + 0.15 * std::pow(re, 0.687);
+    return in.volume * 18 * in.mu * f * std::pow(eps, -4.65) / (in.diameter * in.diameter);
+  }
+  return in.volume * 0.75 * 0.44 * in.rho * in.slip * std::pow(eps, -3.65) / in.diameter;
+}
+
+// Ergun branch; zero when the particle sees no solid fraction (alpha_g = 0).
+inline Real ergun_k(const BlendedDragInput& in) {
+  if (!(in.alpha_geom > 0)) return 0;
+  const Real eps = 1 - in.alpha;
+  const Real c_f = kErgunInertial * in.alpha / (eps * eps * eps * in.diameter);
+  return in.volume / in.alpha_geom *
+         (in.mu * inverse_permeability(in.alpha, in.diameter) + c_f * in.rho * in.slip);
+}
+
+inline Real blended_k(const BlendedDragInput& in) {
+  const Real phi = huilin_gidaspow_switch(in.alpha);
+  return (1 - phi) * wen_yu_k(in) + phi * ergun_k(in);
+}
+
+}  // namespace frazil::coupling

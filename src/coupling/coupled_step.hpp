@@ -1,0 +1,137 @@
+#pragma once
+// The coupled time step (method.md §4.8, architecture.md "Coupling and the time step"), as a
+// list of named stages; each stage calls the kernels of one file and holds no maths:
+//
+//   1. locate              host cells of the particles (mesh point-locator walk)
+//   2. inject              new particles at the inlet (injection.hpp), velocity = local fluid
+//                          velocity; removal at escape planes happens in the particle step
+//   3. deposit             solid fraction and weights w_pc (solid_fraction.hpp)
+//   4. closures            closure alpha (2D->3D mapping), mixture viscosity, porous sink
+//                          (paper mode), drag coefficients k_p and c~_p
+//   5. fluid_source        drag-reaction source, semi-implicit (momentum_exchange.hpp)
+//   6. solve_fluid         FluidSolver::step(dt) with mu, sink and source; impulse recorded
+//   7. interpolate         u^(n+1), grad p at the particles (interpolation.hpp)
+//   8. step_particles      a priori velocities, contact projection with effective masses, move,
+//                          boundary interactions — sub-cycled with the fluid frozen when
+//                          2 dt v_max > r_min; drag impulses summed over sub-steps
+//   9. settle_exchange     Newton's third law: owed impulse carried to the next step
+//  10. monitors            counts, overlaps, iterations, residuals, balance
+//
+// The fluid is solved before the particles (architecture.md), with the drag impulses of the
+// previous particle step linearised in the fluid velocity (single pass, one-step lag; the
+// cumulative exchanged momentum balances to round-off, momentum_exchange.hpp).
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/phase_timers.hpp"
+#include "coupling/coupled_fluid_provider.hpp"
+#include "coupling/coupling_params.hpp"
+#include "coupling/injection.hpp"
+#include "coupling/interpolation.hpp"
+#include "coupling/momentum_exchange.hpp"
+#include "coupling/solid_fraction.hpp"
+#include "fluid/fluid_solver.hpp"
+#include "mesh/point_locator.hpp"
+#include "particles/particle_system.hpp"
+
+namespace frazil::coupling {
+
+struct CoupledStepReport {
+  Real time = 0;
+  Real dt = 0;
+  int substeps = 1;
+  // fluid
+  int outer_iterations = 0;
+  bool fluid_converged = true;
+  Real residual_u = 0, residual_v = 0, residual_w = 0, residual_continuity = 0;
+  // particles
+  int contact_iterations = 0;  // summed over sub-steps
+  bool contacts_converged = true;
+  Real max_overlap = 0;  // m, max over sub-steps
+  Index injected_now = 0, escaped_now = 0;
+  Index adapter_failures = 0;  // drag_adapter could not reach k_p (counted)
+  // solid fraction
+  Index capped_cells = 0;
+  Real max_alpha = 0;
+  Real particle_measure = 0, deposited_measure = 0;
+  // exchange
+  Real balance_error = 0;  // ExchangeBalance::relative_error()
+};
+
+class CoupledSystem {
+ public:
+  // fluid, particles and mesh must outlive the system. Injection is optional.
+  CoupledSystem(const mesh::Mesh& mesh, fluid::FluidSolver& fluid,
+                particles::ParticleSystem& particles, const CouplingParams& params,
+                std::optional<InjectionParams> injection = std::nullopt);
+  ~CoupledSystem();
+
+  CoupledStepReport step(Real dt);
+
+  const SolidFraction& solid_fraction() const { return *deposition_; }
+  const std::vector<Real>& closure_alpha() const { return alpha_closure_; }
+  const std::vector<Real>& viscosity() const { return mu_field_; }
+  const MomentumExchange& exchange() const { return exchange_; }
+  const VelocityInterpolator& interpolator() const { return interp_; }
+  const mesh::PointLocator& locator() const { return locator_; }
+  Index injected() const { return injected_; }
+  Index escaped() const { return particles_->total_escaped(); }
+  const CouplingParams& params() const { return params_; }
+  // Host cell of the particle with this id (kInvalidIndex if unknown).
+  Index host_of_id(Index id) const;
+  // Drag impulse of each particle id over the last step (N s; summed over sub-steps).
+  std::span<const Vec3> drag_impulse_by_id() const { return j_by_id_; }
+  // Wall time per stage (locate, inject, deposit, closures, fluid, particles, exchange).
+  const PhaseTimers& timers() const { return timers_; }
+  // Adds one particle (velocity = local fluid velocity if `velocity` is empty), counts it as
+  // injected. Returns its index.
+  Index add_particle(const Vec3& x, Real radius, Real density_effective, Real porosity,
+                     std::optional<Vec3> velocity = std::nullopt);
+
+ private:
+  void locate();
+  void inject(Real dt, CoupledStepReport& r);
+  void deposit(CoupledStepReport& r);
+  void update_closures(Real dt);
+  void build_fluid_source(Real dt);
+  void solve_fluid(Real dt, CoupledStepReport& r);
+  void interpolate();
+  void step_particles(Real dt, CoupledStepReport& r);
+  void settle_exchange();
+  int substeps_for(Real dt) const;
+  void ensure_id_arrays();
+  void refresh_sample_cache();  // per-particle FluidSample + consistent-mode k targets
+
+  const mesh::Mesh* mesh_;
+  fluid::FluidSolver* fluid_;
+  particles::ParticleSystem* particles_;
+  CouplingParams params_;
+  mesh::PointLocator locator_;
+  VelocityInterpolator interp_;
+  std::unique_ptr<SolidFraction> deposition_;
+  MomentumExchange exchange_;
+  CoupledFluidProvider provider_;
+  std::unique_ptr<Injector> injector_;
+  std::optional<InjectionParams> injection_;
+  Real density_fluid_ = 0, mu_fluid_ = 0;
+  // cell fields
+  std::vector<Real> alpha_closure_, mu_field_, inv_k_, forch_;
+  std::vector<Vec3> grad_p_total_;
+  fluid::VectorField u_lin_;
+  // by particle id
+  std::vector<Index> host_by_id_;
+  std::vector<Vec3> j_by_id_;
+  std::vector<char> contact_by_id_;
+  // by store index at deposition time
+  std::vector<Index> ids_at_deposit_, host_;
+  std::vector<Real> scale_, c_tilde_, k_;
+  std::vector<Vec3> j_work_;
+  Index injected_ = 0;
+  long steps_ = 0;
+  PhaseTimers timers_;
+  Index adapter_failures_ = 0;
+};
+
+}  // namespace frazil::coupling

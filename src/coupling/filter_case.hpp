@@ -1,0 +1,105 @@
+#pragma once
+// The paper's filter-clogging case (Marechal et al. 2014 §4; references.md §14), the job
+// `make demo` runs: a 2D channel 10 cm x 2.5 cm, an ideal filter at mid-length (a blocking
+// plane for the particles, transparent to the fluid), fuel at 0.1 m/s carrying ice particles
+// (917 kg/m^3, porosity 0.5, radii U[150, 250] um, 10 000 ppm of ice volume), gravity,
+// dt = 1 ms, 3000 steps.
+//
+// The CLI calls run_filter_case(params, out_dir, callbacks). The runner writes
+// out_dir/series.csv (one row per step; columns listed in kFilterSeriesColumns) and hands
+// snapshots (at params.snapshot_times and at the end) to callbacks.on_snapshot, which the app
+// uses to write VTK (io) and figure data (render): coupling sits below io and render, so it
+// only gives plain arrays.
+
+#include <filesystem>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "coupling/coupled_step.hpp"
+#include "coupling/coupling_params.hpp"
+#include "coupling/deposit_monitor.hpp"
+#include "coupling/injection.hpp"
+#include "fluid/fluid_params.hpp"
+#include "particles/particle_system_config.hpp"
+
+namespace frazil::coupling {
+
+struct FilterCaseParams {
+  std::string name = "filter2d";
+  // --- geometry (m) and mesh -----------------------------------------------------------------
+  Real length = 0.10, height = 0.025, filter_x = 0.05;
+  Index nx = 100, ny = 25;  // 1 mm cells, larger than the particles (paper)
+  // --- fluid ---------------------------------------------------------------------------------
+  Real inlet_velocity = 0.1;                   // m/s, uniform
+  fluid::FluidParams fluid = default_fluid();  // density 850, viscosity 1e-3, transient SIMPLE
+  // --- particles -----------------------------------------------------------------------------
+  InjectionParams injection = default_injection();
+  particles::ParticleSystemConfig particles = default_particles();
+  // --- coupling ------------------------------------------------------------------------------
+  CouplingParams coupling;  // consistent mode by default; use_paper_mode() for the paper's
+  // --- time and output -----------------------------------------------------------------------
+  Real dt = 1e-3;
+  long steps = 3000;
+  std::vector<Real> snapshot_times{0.5, 1.0, 2.0, 3.0};
+  bool write_series = true;
+
+  static fluid::FluidParams default_fluid();
+  static InjectionParams default_injection();
+  static particles::ParticleSystemConfig default_particles();
+  // Switches coupling, particle drag law and fluid sink viscosity to the paper's model.
+  void use_paper_mode();
+  void use_consistent_mode();
+  void validate() const;  // InputError naming the field
+};
+
+// Columns of series.csv, in order.
+extern const std::vector<std::string> kFilterSeriesColumns;
+
+struct FilterMonitors {
+  Real time = 0;
+  Real pressure_drop = 0;       // inlet mean p - outlet mean p, Pa
+  Real pressure_drop_zone = 0;  // jump across the filter faces, Pa
+  Real flow_rate = 0;           // outlet, m^2/s (per unit depth)
+  Index injected = 0, in_domain = 0, captured = 0, escaped = 0;
+  DepositStats deposit;
+  CoupledStepReport step;
+};
+
+// What a snapshot hands to the app (plain arrays valid during the callback).
+struct FilterSnapshot {
+  Real time = 0;
+  const mesh::Mesh* mesh = nullptr;
+  const fluid::VectorField* velocity = nullptr;
+  std::span<const Real> pressure, solid_fraction, viscosity;
+  std::span<const Vec3> particle_position, particle_velocity, particle_contact_force;
+  std::span<const Real> particle_radius;
+  std::span<const particles::ParticleState> particle_state;
+  std::span<const char> particle_in_deposit;
+  const particles::contact::ContactForceNetwork* contacts = nullptr;
+};
+
+struct FilterCallbacks {
+  std::function<void(const FilterSnapshot&)> on_snapshot;
+  std::function<void(const FilterMonitors&)> on_step;
+  std::function<void(const std::string&)> on_warning;  // counted events (alpha cap, ...)
+};
+
+struct FilterCaseResult {
+  long steps = 0;
+  FilterMonitors last;
+  Real max_pressure_drop = 0;
+  Index capped_cell_events = 0;  // sum over steps of capped cells
+  Index crossed_filter = 0;      // particles found downstream of the filter (must be 0)
+  Real max_alpha = 0;            // over the run, after the cap
+  Real balance_error = 0;        // exchange balance at the end (relative)
+  Real wall_seconds = 0;
+  std::vector<PhaseTime> phases;  // wall time per stage
+};
+
+FilterCaseResult run_filter_case(const FilterCaseParams& params,
+                                 const std::filesystem::path& out_dir,
+                                 const FilterCallbacks& callbacks = {});
+
+}  // namespace frazil::coupling

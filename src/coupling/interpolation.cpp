@@ -1,0 +1,59 @@
+#include "coupling/interpolation.hpp"
+
+#include <string>
+
+#include <Eigen/LU>
+
+#include "core/error.hpp"
+
+namespace frazil::coupling {
+
+InterpolationKind interpolation_from_name(std::string_view name) {
+  if (name == "taylor") return InterpolationKind::taylor;
+  if (name == "host_cell") return InterpolationKind::host_cell;
+  throw InputError("unknown interpolation '" + std::string(name) + "'; valid: taylor, host_cell");
+}
+
+VelocityInterpolator::VelocityInterpolator(const mesh::Mesh& mesh, InterpolationKind kind)
+    : mesh_(&mesh), kind_(kind) {
+  const Index n = mesh.n_cells();
+  inv_moment_.assign(static_cast<std::size_t>(n), Mat3::Zero());
+  grad_.assign(static_cast<std::size_t>(n), Mat3::Zero());
+  u_.assign(static_cast<std::size_t>(n), Vec3::Zero());
+  for (Index c = 0; c < n; ++c) {
+    Mat3 m = Mat3::Zero();
+    for (Index nb : mesh.cell_cells(c)) {
+      const Vec3 d = mesh.cell_centroid(nb) - mesh.cell_centroid(c);
+      m += d * d.transpose() / d.squaredNorm();
+    }
+    if (mesh.dim() == 2) m(2, 2) = 1;  // z stays out of the fit
+    const Eigen::FullPivLU<Mat3> lu(m);
+    inv_moment_[static_cast<std::size_t>(c)] =
+        lu.isInvertible() ? Mat3(lu.inverse()) : Mat3::Zero();
+  }
+}
+
+void VelocityInterpolator::update(const fluid::VectorField& u) {
+  const Index n = mesh_->n_cells();
+  for (Index c = 0; c < n; ++c) u_[static_cast<std::size_t>(c)] = u.at(c);
+  if (kind_ == InterpolationKind::host_cell) return;
+#pragma omp parallel for schedule(static)
+  for (Index c = 0; c < n; ++c) {
+    Mat3 rhs = Mat3::Zero();  // sum w d (u_n - u_c)^T
+    const Vec3 uc = u_[static_cast<std::size_t>(c)];
+    for (Index nb : mesh_->cell_cells(c)) {
+      const Vec3 d = mesh_->cell_centroid(nb) - mesh_->cell_centroid(c);
+      rhs += d * (u_[static_cast<std::size_t>(nb)] - uc).transpose() / d.squaredNorm();
+    }
+    const Mat3 g = inv_moment_[static_cast<std::size_t>(c)] * rhs;  // column i = grad u_i
+    grad_[static_cast<std::size_t>(c)] = g.transpose();
+  }
+}
+
+Vec3 VelocityInterpolator::at(const Vec3& x, Index host) const {
+  const auto h = static_cast<std::size_t>(host);
+  if (kind_ == InterpolationKind::host_cell) return u_[h];
+  return u_[h] + grad_[h] * (x - mesh_->cell_centroid(host));
+}
+
+}  // namespace frazil::coupling
