@@ -1,0 +1,9 @@
+add_library(frazil_io
+  base64.cpp
+  atomic_file.cpp
+  vtk_xml.cpp
+  vtk_unstructured.cpp
+  vtk_polydata.cpp
+  pvd_collection.cpp
+)
+target_link_libraries(frazil_io PUBLIC frazil_core frazil_mesh PRIVATE frazil_options)

@@ -1,0 +1,1 @@
+frazil_add_test(NAME test_io_vtk LABEL unit SOURCES test_vtk.cpp LIBS frazil_io frazil_mesh)
