@@ -209,19 +209,42 @@ void draw_axes(Canvas& canvas, const Axes& axes, const AxisStyle& style) {
   canvas.text(label_x, f.y + 0.5 * f.h, axis_label(style.y_label, style.y_unit, yf.factor), ls);
 }
 
+double title_width(Canvas& canvas, std::string_view title, std::optional<double> time) {
+  TextStyle ts = canvas.font(1.25);
+  ts.bold = true;
+  const double gap = 5.0 * canvas.pt();
+  return canvas.text_width(title, ts) +
+         (time ? 3.0 * gap + canvas.text_width(format_time(*time), canvas.font(1.1)) : 0.0);
+}
+
 void draw_title(Canvas& canvas, const PixelRect& frame, std::string_view title,
-                std::optional<double> time) {
+                std::optional<double> time, const PixelRect* bounds) {
   const double gap = 5.0 * canvas.pt();
   TextStyle ts = canvas.font(1.25);
   ts.bold = true;
   ts.v = VAlign::bottom;
-  canvas.text(frame.x, frame.y - gap, title, ts);
-  if (time) {
-    TextStyle tt = canvas.font(1.1);
+  TextStyle tt = canvas.font(1.1);
+  tt.v = VAlign::bottom;
+  const std::string t_text = time ? format_time(*time) : std::string();
+  const double needed =
+      canvas.text_width(title, ts) + 3.0 * gap + (time ? canvas.text_width(t_text, tt) : 0.0);
+  if (needed <= frame.w) {
+    // Title at the left, time at the right of the frame.
+    canvas.text(frame.x, frame.y - gap, title, ts);
     tt.h = HAlign::right;
-    tt.v = VAlign::bottom;
-    canvas.text(frame.right(), frame.y - gap, format_time(*time), tt);
+    if (time) canvas.text(frame.right(), frame.y - gap, t_text, tt);
+    return;
   }
+  // A narrow frame: title and time as one line centred over it (spilling into the margins).
+  const double w_title = canvas.text_width(title, ts);
+  const double w_time = time ? 3.0 * gap + canvas.text_width(t_text, tt) : 0.0;
+  double x0 = frame.x + 0.5 * frame.w - 0.5 * (w_title + w_time);
+  if (bounds) {
+    x0 = std::min(x0, bounds->right() - gap - (w_title + w_time));
+    x0 = std::max(x0, bounds->x + gap);
+  }
+  canvas.text(x0, frame.y - gap, title, ts);
+  if (time) canvas.text(x0 + w_title + 3.0 * gap, frame.y - gap, t_text, tt);
 }
 
 }  // namespace frazil::render

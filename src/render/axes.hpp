@@ -103,8 +103,11 @@ struct AxisStyle {
 // Frame, ticks (outwards), tick labels and axis labels. Returns the pixel extent used by the
 // y tick labels (for placing a label further out).
 void draw_axes(Canvas& canvas, const Axes& axes, const AxisStyle& style);
-// Title at the top-left above the frame, the simulation time (if any) at the top-right.
+// Title at the top-left above the frame, the simulation time (if any) at the top-right. If they
+// do not fit over the frame, they form one line centred over it, kept inside `bounds` if given.
 void draw_title(Canvas& canvas, const PixelRect& frame, std::string_view title,
-                std::optional<double> time);
+                std::optional<double> time, const PixelRect* bounds = nullptr);
+// Width in pixels of the title line (title, gap, time).
+double title_width(Canvas& canvas, std::string_view title, std::optional<double> time);
 
 }  // namespace frazil::render

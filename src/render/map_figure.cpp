@@ -96,12 +96,26 @@ struct Measure {
   Canvas canvas;
 };
 
-double map_cell_height(Canvas& canvas, const MapFigure& fig, double width) {
+// Width and height of a map cell of at most `width` pixels: the frame keeps the domain's aspect
+// ratio, its height is capped at 1.1 * width, and a capped (tall) map gets a narrower cell.
+std::pair<double, double> map_cell_size(Canvas& canvas, const MapFigure& fig, double width) {
   const Domain d = domain_of(fig);
   const Margins m = margins_of(canvas, fig, d);
-  const double frame_w = std::max(16.0, width - m.left - m.right);
-  const double frame_h = std::min(frame_w * d.y.span() / d.x.span(), 1.5 * width);
-  return m.top + frame_h + m.bottom;
+  double frame_w = std::max(16.0, width - m.left - m.right);
+  const double ratio = d.y.span() / d.x.span();
+  double frame_h = frame_w * ratio;
+  if (frame_h > 1.1 * width) {
+    frame_h = 1.1 * width;
+    frame_w = frame_h / ratio;
+  }
+  // The title line must fit in the cell, with a margin of 5 pt each side.
+  const double title_w = title_width(canvas, fig.title, fig.time) + 10.0 * canvas.pt();
+  const double cell_w = std::min(width, std::max(m.left + frame_w + m.right, title_w));
+  return {cell_w, m.top + frame_h + m.bottom};
+}
+
+double map_cell_height(Canvas& canvas, const MapFigure& fig, double width) {
+  return map_cell_size(canvas, fig, width).second;
 }
 
 }  // namespace
@@ -142,7 +156,7 @@ MapLayout draw_map(Canvas& canvas, const PixelRect& cell, const MapFigure& fig) 
   as.max_ticks_x = 8;
   as.max_ticks_y = 6;
   draw_axes(canvas, axes, as);
-  draw_title(canvas, axes.frame(), fig.title, fig.time);
+  draw_title(canvas, axes.frame(), fig.title, fig.time, &cell);
 
   if (layout.colour_range) {
     const double pt = canvas.pt();
@@ -190,7 +204,12 @@ MapLayout render_map(const std::filesystem::path& path, const MapFigure& figure,
                      const FigureOptions& options) {
   options.validate();
   FigureOptions o = options;
-  if (o.height_px == 0) o.height_px = std::max(64, map_height_px(figure, o.width_px, options));
+  if (o.height_px == 0) {
+    Measure measure(options);
+    const auto [w, h] = map_cell_size(measure.canvas, figure, o.width_px);
+    o.width_px = std::max(64, static_cast<int>(std::ceil(w)));
+    o.height_px = std::max(64, static_cast<int>(std::ceil(h)));
+  }
   Canvas canvas(path, o);
   MapLayout layout = draw_map(canvas, {0.0, 0.0, canvas.width(), canvas.height()}, figure);
   canvas.finish();

@@ -55,7 +55,8 @@ MapLayout draw_map(Canvas& canvas, const PixelRect& cell, const MapFigure& figur
 // The height in pixels a map of `width_px` needs to show its domain to scale.
 int map_height_px(const MapFigure& figure, int width_px, const FigureOptions& options);
 
-// Writes one map figure; options.height_px = 0 picks the height from the domain's aspect ratio.
+// Writes one map figure. options.height_px = 0 picks the height from the domain's aspect ratio
+// (the frame at most 1.1 x width_px tall; a taller domain also gets a narrower image).
 MapLayout render_map(const std::filesystem::path& path, const MapFigure& figure,
                      const FigureOptions& options);
 

@@ -103,11 +103,24 @@ std::optional<std::pair<Range, Range>> particle_window(const Snapshot& s) {
   const double my = std::max(0.15 * y.span(), 4.0 * mean_d);
   x = {x.lo - mx, x.hi + mx};
   y = {y.lo - my, y.hi + my};
+  // Not thinner than 0.3:1 either way (a pile against a filter is tall and thin).
+  constexpr double kMinAspect = 0.3;
+  const auto widen = [](Range r, double span) {
+    const double c = 0.5 * (r.lo + r.hi);
+    return Range{c - 0.5 * span, c + 0.5 * span};
+  };
+  if (x.span() < kMinAspect * y.span()) x = widen(x, kMinAspect * y.span());
+  if (y.span() < kMinAspect * x.span()) y = widen(y, kMinAspect * x.span());
   if (s.mesh.n_cells() > 0) {
-    const Range bx = s.mesh.x_bounds();
-    const Range by = s.mesh.y_bounds();
-    x = {std::max(x.lo, bx.lo), std::min(x.hi, bx.hi)};
-    y = {std::max(y.lo, by.lo), std::min(y.hi, by.hi)};
+    // Shift the window inside the domain, then clip what is still outside.
+    const auto fit = [](Range r, const Range& b) {
+      if (r.span() >= b.span()) return b;
+      if (r.lo < b.lo) r = {b.lo, b.lo + r.span()};
+      if (r.hi > b.hi) r = {b.hi - r.span(), b.hi};
+      return r;
+    };
+    x = fit(x, s.mesh.x_bounds());
+    y = fit(y, s.mesh.y_bounds());
   }
   return std::make_pair(x, y);
 }
