@@ -94,9 +94,11 @@ mesh::Mesh make_gmsh_channel_2d(const GmshChannelSpec& spec) {
         gmsh::model::add("frazil_channel");
         std::vector<int> filter_curves;
         build_geometry(spec, filter_curves);
-        detail::apply_sizes(sizes, 1, filter_curves);
+        detail::apply_sizes(sizes, spec.filter_x);
         if (spec.quads) {
-          gmsh::option::setNumber("Mesh.Algorithm", 8);  // Frontal-Delaunay for quads
+          // Frontal-Delaunay triangles, then Blossom recombination. (Algorithm 8,
+          // "Frontal-Delaunay for quads", crashes inside Gmsh 4.8.4 when called through the API.)
+          gmsh::option::setNumber("Mesh.Algorithm", 6);
           gmsh::option::setNumber("Mesh.RecombineAll", 1);
         }
         gmsh::model::mesh::generate(2);

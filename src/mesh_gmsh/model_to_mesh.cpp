@@ -132,14 +132,19 @@ class Converter {
     std::vector<int> types;
     gmsh::model::mesh::getElementTypes(types, -1, -1);
     dim_ = -1;
+    std::string unsupported;
     for (int t : types) {
       const auto info = supported_type(t);
       if (!info) {
-        fail("element type " + type_name(t) +
-             " is not supported; frazil takes first-order triangles and quadrangles (2D), "
-             "tetrahedra, hexahedra, prisms and pyramids (3D)");
+        unsupported += (unsupported.empty() ? "" : ", ") + type_name(t);
+        continue;
       }
       dim_ = std::max(dim_, info->dim);
+    }
+    if (!unsupported.empty()) {
+      fail("element type(s) " + unsupported +
+           " not supported; frazil takes first-order triangles and quadrangles (2D), "
+           "tetrahedra, hexahedra, prisms and pyramids (3D)");
     }
     if (dim_ < 2) {
       std::string found;

@@ -3,13 +3,14 @@
 // Geometry (OpenCASCADE kernel): the pipe is the cylinder of radius R = D/2 around the x axis
 // from x = 0 to x = L. With a filter at x_f it is built as two cylinders [0, x_f] and [x_f, L]
 // made conforming by BooleanFragments, so they share the disk x = x_f: its triangles are
-// internal faces of the tetrahedral mesh. Surfaces are identified by their bounding boxes: a
-// flat one (x extent ~ 0) at x = 0 is the inlet, at x = L the outlet, in between the filter;
+// internal faces of the tetrahedral mesh. Surfaces are identified by type and centre of mass: a
+// plane one at x = 0 is the inlet, at x = L the outlet, in between the filter;
 // the curved ones are the walls.
 
 #include <gmsh.h>
 
 #include <cmath>
+#include <string>
 
 #include "core/error.hpp"
 #include "mesh_gmsh/generate.hpp"
@@ -58,15 +59,21 @@ void build_geometry(const GmshPipeSpec& s, std::vector<int>& filter_surfaces) {
   gmsh::model::getEntities(volumes, 3);
   gmsh::model::getEntities(surfaces, 2);
   std::vector<int> inlet, outlet, walls, fluid;
+  // OpenCASCADE bounding boxes are enlarged by a tolerance, so surfaces are told apart by their
+  // type and centre of mass instead.
   const Real tol = 1e-9 * std::max(L, s.diameter);
   for (const auto& [dim, tag] : surfaces) {
-    double x0, y0, z0, x1, y1, z1;
-    gmsh::model::getBoundingBox(dim, tag, x0, y0, z0, x1, y1, z1);
-    if (x1 - x0 > tol) {
+    std::string type;
+    gmsh::model::getType(dim, tag, type);
+    if (type != "Plane") {
       walls.push_back(tag);
-    } else if (std::abs(x0) <= tol) {
+      continue;
+    }
+    double x = 0, y = 0, z = 0;
+    occ::getCenterOfMass(dim, tag, x, y, z);
+    if (std::abs(x) <= tol) {
       inlet.push_back(tag);
-    } else if (std::abs(x0 - L) <= tol) {
+    } else if (std::abs(x - L) <= tol) {
       outlet.push_back(tag);
     } else {
       filter_surfaces.push_back(tag);
@@ -100,7 +107,7 @@ mesh::Mesh make_gmsh_pipe_3d(const GmshPipeSpec& spec) {
         gmsh::model::add("frazil_pipe");
         std::vector<int> filter_surfaces;
         build_geometry(spec, filter_surfaces);
-        detail::apply_sizes(sizes, 2, filter_surfaces);
+        detail::apply_sizes(sizes, spec.filter_x);
         gmsh::model::mesh::generate(3);
         using mesh::ParticleInteraction;
         using mesh::PatchKind;

@@ -4,6 +4,8 @@
 
 #include <gmsh.h>
 
+#include <cstdio>
+
 #include "core/error.hpp"
 
 namespace frazil::mesh_gmsh::detail {
@@ -26,16 +28,16 @@ void check_sizes(const std::string& what, const SizeSpec& s, bool has_filter) {
   }
 }
 
-void apply_sizes(const SizeSpec& s, int filter_dim, const std::vector<int>& filter_tags) {
+void apply_sizes(const SizeSpec& s, std::optional<Real> filter_x) {
   gmsh::option::setNumber("Mesh.MeshSizeMax", s.cell_size);
   gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
   gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
-  if (!s.filter_cell_size || filter_tags.empty()) return;
+  if (!s.filter_cell_size || !filter_x) return;
   namespace field = gmsh::model::mesh::field;
-  const int distance = field::add("Distance");
-  std::vector<double> tags(filter_tags.begin(), filter_tags.end());
-  field::setNumbers(distance, filter_dim == 1 ? "CurvesList" : "SurfacesList", tags);
-  field::setNumber(distance, "NumPointsPerCurve", 200);
+  const int distance = field::add("MathEval");
+  char expression[64];
+  std::snprintf(expression, sizeof expression, "Abs(x - (%.17g))", *filter_x);
+  field::setString(distance, "F", expression);
   const int threshold = field::add("Threshold");
   field::setNumber(threshold, "InField", distance);
   field::setNumber(threshold, "SizeMin", *s.filter_cell_size);

@@ -1,0 +1,4 @@
+frazil_add_test(NAME test_mesh_gmsh_generate LABEL unit SOURCES test_generate.cpp
+                LIBS frazil_mesh_gmsh)
+frazil_add_test(NAME test_mesh_gmsh_read LABEL unit SOURCES test_read_msh.cpp
+                LIBS frazil_mesh_gmsh)

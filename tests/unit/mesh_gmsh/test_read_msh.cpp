@@ -1,0 +1,187 @@
+// Reading .msh files: the same channel in three formats gives the same mesh; patches and the
+// filter zone from physical groups (naming convention and explicit mapping); hexahedra and
+// prisms; each class of malformed file gives its error naming the file.
+//
+// Data: tests/data/msh/*.geo and their .msh files written by the gmsh 4.8 command line (the
+// commands are at the top of each .geo), tests/data/msh/malformed/README.md.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/error.hpp"
+#include "gmsh_test_helpers.hpp"
+#include "mesh_gmsh/read_msh.hpp"
+
+namespace frazil::mesh_gmsh {
+namespace {
+
+using mesh::CellType;
+using mesh::ParticleInteraction;
+using mesh::PatchKind;
+using testing::patch_area;
+using testing::zone_area;
+
+const std::string kDir = std::string(FRAZIL_TEST_DATA_DIR) + "/msh/";
+
+void expect_same_mesh(const mesh::Mesh& a, const mesh::Mesh& b) {
+  ASSERT_EQ(a.dim(), b.dim());
+  ASSERT_EQ(a.n_points(), b.n_points());
+  ASSERT_EQ(a.n_cells(), b.n_cells());
+  ASSERT_EQ(a.n_faces(), b.n_faces());
+  ASSERT_EQ(a.n_internal_faces(), b.n_internal_faces());
+  for (Index p = 0; p < a.n_points(); ++p) {
+    // ASCII files hold 16 significant digits.
+    ASSERT_LT((a.points()[p] - b.points()[p]).norm(), 1e-14) << "point " << p;
+  }
+  for (Index f = 0; f < a.n_faces(); ++f) {
+    const auto fa = a.face_points(f), fb = b.face_points(f);
+    ASSERT_TRUE(std::equal(fa.begin(), fa.end(), fb.begin(), fb.end())) << "face " << f;
+    ASSERT_EQ(a.owner(f), b.owner(f));
+  }
+  ASSERT_EQ(a.patches().size(), b.patches().size());
+  for (std::size_t i = 0; i < a.patches().size(); ++i) {
+    EXPECT_EQ(a.patches()[i].name, b.patches()[i].name);
+    EXPECT_EQ(a.patches()[i].start, b.patches()[i].start);
+    EXPECT_EQ(a.patches()[i].size, b.patches()[i].size);
+  }
+  ASSERT_EQ(a.face_zones().size(), b.face_zones().size());
+  for (std::size_t i = 0; i < a.face_zones().size(); ++i) {
+    EXPECT_EQ(a.face_zones()[i].faces, b.face_zones()[i].faces);
+  }
+}
+
+// channel.geo: [0, 2] x [0, 1], filter at x = 1, groups inlet, outlet, wall, filter, fluid.
+void expect_channel(const mesh::Mesh& m) {
+  EXPECT_EQ(m.dim(), 2);
+  EXPECT_NEAR(m.total_volume(), 2.0, 1e-12);
+  ASSERT_EQ(m.patches().size(), 3u);
+  const mesh::Patch* inlet = m.find_patch("inlet");
+  const mesh::Patch* outlet = m.find_patch("outlet");
+  const mesh::Patch* wall = m.find_patch("wall");
+  ASSERT_TRUE(inlet && outlet && wall);
+  EXPECT_EQ(inlet->kind, PatchKind::inlet);
+  EXPECT_EQ(inlet->interaction, ParticleInteraction::escape);
+  EXPECT_EQ(outlet->kind, PatchKind::outlet);
+  EXPECT_EQ(wall->kind, PatchKind::wall);
+  EXPECT_EQ(wall->interaction, ParticleInteraction::block);
+  EXPECT_NEAR(patch_area(m, "inlet"), 1.0, 1e-12);
+  EXPECT_NEAR(patch_area(m, "wall"), 4.0, 1e-12);
+  const mesh::FaceZone* z = m.find_zone("filter");
+  ASSERT_NE(z, nullptr);
+  EXPECT_EQ(z->name, "filter");
+  EXPECT_NEAR(zone_area(m, *z), 1.0, 1e-12);
+  for (Index f : z->faces) {
+    ASSERT_LT(f, m.n_internal_faces());
+    EXPECT_NEAR(m.face_centroid(f).x(), 1.0, 1e-12);
+  }
+}
+
+TEST(ReadMsh, ChannelV41Ascii) {
+  expect_channel(read_msh(kDir + "channel_v41.msh"));
+}
+
+TEST(ReadMsh, ThreeFormatsGiveTheSameMesh) {
+  const mesh::Mesh a = read_msh(kDir + "channel_v41.msh");
+  const mesh::Mesh b = read_msh(kDir + "channel_v41_bin.msh");
+  const mesh::Mesh c = read_msh(kDir + "channel_v22.msh");
+  expect_channel(b);
+  expect_channel(c);
+  expect_same_mesh(a, b);
+  expect_same_mesh(a, c);
+}
+
+TEST(ReadMsh, HexahedraAndPrisms) {
+  const mesh::Mesh m = read_msh(kDir + "box_hex_prism.msh");
+  EXPECT_EQ(m.dim(), 3);
+  Index hexes = 0, wedges = 0;
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    hexes += m.cell_type(c) == CellType::hexahedron ? 1 : 0;
+    wedges += m.cell_type(c) == CellType::wedge ? 1 : 0;
+  }
+  // Base: the transfinite half has 2 x 2 quads, two layers; the other half is triangulated.
+  EXPECT_EQ(hexes, 8);
+  EXPECT_GT(wedges, 0);
+  EXPECT_EQ(hexes + wedges, m.n_cells());
+  EXPECT_NEAR(m.total_volume(), 0.5, 1e-12);
+  EXPECT_NEAR(patch_area(m, "inlet"), 0.5, 1e-12);
+  EXPECT_NEAR(patch_area(m, "outlet"), 0.5, 1e-12);
+  EXPECT_NEAR(patch_area(m, "wall"), 3.0, 1e-12);
+  for (Index c = 0; c < m.n_cells(); ++c) ASSERT_GT(m.cell_volume(c), 0.0);
+}
+
+TEST(ReadMsh, MappingOverridesTheConvention) {
+  MshReadOptions options;
+  options.groups["side"] = {PatchKind::symmetry, ParticleInteraction::stick, ""};
+  options.groups["inlet"] = {PatchKind::outlet, ParticleInteraction::escape, ""};
+  const mesh::Mesh m = read_msh(kDir + "malformed/unknown_group.msh", options);
+  ASSERT_NE(m.find_patch("side"), nullptr);
+  EXPECT_EQ(m.find_patch("side")->kind, PatchKind::symmetry);
+  EXPECT_EQ(m.find_patch("side")->interaction, ParticleInteraction::stick);
+  EXPECT_EQ(m.find_patch("inlet")->kind, PatchKind::outlet);
+  EXPECT_NEAR(patch_area(m, "side"), 4.0, 1e-12);
+}
+
+TEST(ReadMsh, FluidRegionByName) {
+  MshReadOptions options;
+  options.fluid_region = "fluid";
+  expect_channel(read_msh(kDir + "channel_v41.msh", options));
+  options.fluid_region = "solid";
+  try {
+    read_msh(kDir + "channel_v41.msh", options);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no physical group 'solid'"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ReadMsh, ReadingPrintsNothing) {
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
+  const mesh::Mesh m = read_msh(kDir + "channel_v22.msh");
+  EXPECT_THROW(read_msh(kDir + "malformed/truncated.msh"), InputError);
+  EXPECT_EQ(::testing::internal::GetCapturedStdout(), "");
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  EXPECT_GT(m.n_cells(), 0);
+}
+
+struct Malformed {
+  const char* file;
+  const char* fragment;
+};
+
+class ReadMalformed : public ::testing::TestWithParam<Malformed> {};
+
+TEST_P(ReadMalformed, ErrorNamesTheFileAndTheProblem) {
+  const std::string path = kDir + "malformed/" + GetParam().file;
+  try {
+    read_msh(path);
+    FAIL() << "expected an InputError for " << path;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find(GetParam().fragment), std::string::npos) << what;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Files, ReadMalformed,
+    ::testing::Values(Malformed{"missing.msh", "not found"},
+                      Malformed{"garbage_header.msh", "first line is not '$MeshFormat'"},
+                      Malformed{"bad_version.msh", "unsupported .msh format version 3.0"},
+                      Malformed{"truncated.msh", "Could not read nodes"},
+                      Malformed{"node_out_of_range.msh", "Unknown node 999"},
+                      Malformed{"no_physical_group.msh", "is in no physical group"},
+                      Malformed{"second_order.msh", "'Triangle 6' (Gmsh element type 9)"},
+                      Malformed{"points_only.msh", "no 2D or 3D elements"},
+                      Malformed{"unknown_group.msh", "physical group 'side'"},
+                      Malformed{"filter_on_boundary.msh",
+                                "face zone group 'filter' has a face on the boundary"}),
+    [](const ::testing::TestParamInfo<Malformed>& info) {
+      std::string name = info.param.file;
+      return name.substr(0, name.find('.'));
+    });
+
+}  // namespace
+}  // namespace frazil::mesh_gmsh
