@@ -1,0 +1,4 @@
+frazil_add_test(NAME test_particles_settling LABEL verification SOURCES test_particles_settling.cpp LIBS frazil_particles)
+frazil_add_test(NAME test_particles_pour LABEL verification SOURCES test_particles_pour.cpp LIBS frazil_particles)
+frazil_add_test(NAME test_particles_solvers_agree LABEL verification SOURCES test_particles_solvers_agree.cpp LIBS frazil_particles)
+frazil_add_test(NAME test_particles_filter LABEL verification SOURCES test_particles_filter.cpp LIBS frazil_particles)
