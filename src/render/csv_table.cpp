@@ -73,6 +73,9 @@ CsvTable CsvTable::parse(std::string_view text, const std::string& source) {
       t.columns_.resize(t.names_.size());
       have_header = true;
     } else {
+      // A last line without its line break and with too few fields is a row still being
+      // written by a running case (series.csv is flushed row by row): leave it out.
+      if (end == text.size() && fields.size() < t.names_.size()) break;
       if (fields.size() != t.names_.size()) {
         throw InputError("row has " + std::to_string(fields.size()) + " fields, the header has " +
                              std::to_string(t.names_.size()),

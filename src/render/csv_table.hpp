@@ -6,7 +6,8 @@
 // and optional double quotes); every further line has exactly as many fields; fields are
 // decimal numbers as std::from_chars reads them ("1e-3", "nan", "inf"); an empty field is a
 // missing value (NaN). Blank lines and lines starting with '#' are skipped. Any other content is
-// an InputError "FILE:LINE:COL: ..." naming the column.
+// an InputError "FILE:LINE:COL: ..." naming the column. A last line with too few fields and no
+// line break (a row a running case is still writing) is left out.
 
 #include <filesystem>
 #include <span>

@@ -138,7 +138,7 @@ void add_series_figures(const fs::path& dir, const CsvTable& t, const RunFigureO
     plot.series.push_back(series_from_table(t, "time", "pressure_drop", "pressure drop", 0));
     if (t.has("flow_rate")) {
       plot.y2_label = "Flow rate Q";
-      plot.y2_unit = "m³/s";
+      plot.y2_unit = o.flow_rate_unit;
       plot.series.push_back(series_from_table(t, "time", "flow_rate", "flow rate", 1));
       plot.series.back().dashed = true;
     }

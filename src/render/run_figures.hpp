@@ -37,6 +37,8 @@ struct RunFigureOptions {
   bool show_edges = false;
   // Shown after each title, e.g. the case name: "Solid fraction — filter_2d".
   std::string case_name;
+  // Unit of series.csv's flow_rate: "m³/s" in 3D, "m²/s" (per unit depth) for a 2D run.
+  std::string flow_rate_unit = "m³/s";
 };
 
 // Title, symbol, unit and colour map used for a field name ("solid_fraction" -> "Solid fraction",

@@ -138,6 +138,42 @@ TEST(ForceNetwork, SegmentWidthScalesWithForce) {
   EXPECT_NEAR(w_strong / w_weak, 3.0, 0.15);
 }
 
+TEST(Particles, DrawnOverAFieldAndColouredByValue) {
+  // A constant field under two particles coloured by value: the particle pixels take the map's
+  // end colours (values at the ends of the particle range), the rest keeps the field colour.
+  const Polygons2D mesh = testing::triangle_mesh(0.01, 0.01, 10, 10);
+  const std::vector<double> alpha(static_cast<std::size_t>(mesh.n_cells()), 0.3);
+  ParticleSet p;
+  p.centre = {{0.0025, 0.005}, {0.0075, 0.005}};
+  p.radius = {0.001, 0.001};
+  p.value = {1.0, 2.0};
+  MapFigure fig;
+  fig.title = "Particles over a field";
+  fig.mesh = &mesh;
+  fig.values = alpha;
+  fig.field.colormap = "coolwarm";
+  fig.particles = &p;
+  fig.particle_style.edge_width_pt = 0.0;
+  const auto path = testing::output_dir() / "particles_over_field.png";
+  FigureOptions o;
+  o.width_px = 500;
+  const MapLayout layout = render_map(path, fig, o);
+  PngProbe png(path);
+  const Axes& ax = layout.axes;
+  const ColorMap viridis = ColorMap::viridis();
+  const ColorMap coolwarm = ColorMap::coolwarm();
+  EXPECT_LT(testing::colour_distance(png.rgb(ax.px(0.0025), ax.py(0.005)), viridis.colour(0.0)),
+            0.01);
+  EXPECT_LT(testing::colour_distance(png.rgb(ax.px(0.0075), ax.py(0.005)), viridis.colour(1.0)),
+            0.01);
+  // Between the particles and in the corners: the field (constant: middle of its map).
+  for (const auto& q :
+       {std::array<double, 2>{0.005, 0.005}, std::array<double, 2>{0.0015, 0.0085}}) {
+    EXPECT_LT(testing::colour_distance(png.rgb(ax.px(q[0]), ax.py(q[1])), coolwarm.colour(0.5)),
+              0.01);
+  }
+}
+
 TEST(ForceNetwork, NegativeForceIsAnInputError) {
   ForceNetwork net;
   net.a = {{0.0, 0.0}};

@@ -120,6 +120,13 @@ TEST(CsvTable, ReadsColumnsByName) {
   EXPECT_FALSE(t.has("captured"));
 }
 
+TEST(CsvTable, RowStillBeingWrittenIsLeftOut) {
+  const CsvTable t = CsvTable::parse("time,dp,q\n0,1,2\n0.1,3", "series.csv");
+  EXPECT_EQ(t.n_rows(), 1u);
+  // The same short row followed by a line break is an error: the file is malformed.
+  EXPECT_THROW(CsvTable::parse("time,dp,q\n0,1,2\n0.1,3\n", "series.csv"), InputError);
+}
+
 TEST(CsvTable, ErrorsNameFileLineColumn) {
   try {
     CsvTable::parse("time,dp\n0,1\n0.1,abc\n", "series.csv");
