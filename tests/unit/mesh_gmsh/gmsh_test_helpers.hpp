@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "mesh/mesh.hpp"
 
@@ -49,6 +52,43 @@ inline std::vector<Index> patch_faces(const mesh::Mesh& m, const std::string& na
 // chord and the arc, R - sqrt(R^2 - c^2/4).
 inline Real sagitta(Real radius, Real chord) {
   return radius - std::sqrt(radius * radius - 0.25 * chord * chord);
+}
+
+// Upper bound of the volume between the cylinder of radius R around the x axis and the wall
+// triangles `faces` inscribed in it. Seen along the axis, a triangle is a polygon inscribed in
+// the circle whose chords are no longer than its longest edge e_f, so it lies within
+// s_f = sagitta(R, e_f) of the cylinder (radially); its radial projection onto the cylinder has
+// area <= A_f R / (R - s_f). Gap volume <= sum_f s_f A_f R / (R - s_f).
+template <class Faces>
+Real cylinder_gap_bound(const mesh::Mesh& m, const Faces& faces, Real radius) {
+  Real bound = 0.0;
+  for (Index f : faces) {
+    const Real s = sagitta(radius, longest_edge(m, std::vector<Index>{f}));
+    bound += s * m.face_area(f) * radius / (radius - s);
+  }
+  return bound;
+}
+
+// Upper bound of the area between a disk of radius R and the polygon of the faces `faces`
+// inscribed in it: the rim edges (edges used by one face only) are chords c; each circular
+// segment lies in the c x sagitta(R, c) rectangle on its chord.
+template <class Faces>
+Real disk_gap_bound(const mesh::Mesh& m, const Faces& faces, Real radius) {
+  std::map<std::pair<Index, Index>, int> uses;
+  for (Index f : faces) {
+    const auto fp = m.face_points(f);
+    for (std::size_t k = 0; k < fp.size(); ++k) {
+      const Index a = fp[k], b = fp[(k + 1) % fp.size()];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  Real bound = 0.0;
+  for (const auto& [edge, n] : uses) {
+    if (n != 1) continue;
+    const Real c = (m.points()[edge.second] - m.points()[edge.first]).norm();
+    bound += c * sagitta(radius, c);
+  }
+  return bound;
 }
 
 }  // namespace frazil::mesh_gmsh::testing

@@ -2,10 +2,9 @@
 //
 // 2D channel: straight edges, so the total area L*H, the patch lengths and the filter length H
 // are exact (up to rounding). 3D pipe: the tetrahedral mesh is the polyhedron inscribed in the
-// cylinder (boundary nodes on the surface), so 0 <= pi R^2 L - V <= (2 pi R L) * s, where s is
-// the sagitta of the longest wall edge (every point of a wall triangle is within s of the
-// cylinder, measured radially); the same argument on the disk gives
-// 0 <= pi R^2 - A <= 2 pi R * s for the filter and the inlet.
+// cylinder (boundary nodes on the surface), so 0 <= pi R^2 L - V <= the chord-error bound of
+// gmsh_test_helpers.hpp (cylinder_gap_bound: each wall triangle within the sagitta of its
+// longest edge); likewise 0 <= pi R^2 - A <= disk_gap_bound for the filter and inlet disks.
 
 #include <gtest/gtest.h>
 
@@ -22,10 +21,11 @@ namespace {
 using mesh::CellType;
 using mesh::ParticleInteraction;
 using mesh::PatchKind;
+using testing::cylinder_gap_bound;
+using testing::disk_gap_bound;
 using testing::longest_edge;
 using testing::patch_area;
 using testing::patch_faces;
-using testing::sagitta;
 using testing::zone_area;
 
 constexpr Real kPi = std::numbers::pi;
@@ -173,21 +173,23 @@ TEST(GmshPipe, PatchesFilterDiskAndBoundedVolume) {
       ASSERT_LE(std::hypot(m.points()[p].y(), m.points()[p].z()), R * (1 + 1e-9));
   }
 
-  const Real wall_edge = longest_edge(m, patch_faces(m, "walls"));
   const Real exact_volume = kPi * R * R * L;
+  const Real volume_bound = cylinder_gap_bound(m, patch_faces(m, "walls"), R);
   EXPECT_LE(m.total_volume(), exact_volume * (1.0 + 1e-12));
-  EXPECT_LE(exact_volume - m.total_volume(), 2.0 * kPi * R * L * sagitta(R, wall_edge));
+  EXPECT_LE(exact_volume - m.total_volume(), volume_bound);
+  // The bound is not vacuous: it is below the a-priori figure for wall edges up to 1.5 h.
+  const Real s_apriori = testing::sagitta(R, 1.5 * spec.cell_size);
+  EXPECT_LT(volume_bound, 2.0 * kPi * R * L * s_apriori * R / (R - s_apriori));
 
   expect_filter_plane(m, 0.8, L);
   const mesh::FaceZone& z = *m.find_zone("filter");
   const Real disk = kPi * R * R;
   const Real filter_area = zone_area(m, z);
   EXPECT_LE(filter_area, disk * (1.0 + 1e-12));
-  EXPECT_LE(disk - filter_area, 2.0 * kPi * R * sagitta(R, longest_edge(m, z.faces)));
+  EXPECT_LE(disk - filter_area, disk_gap_bound(m, z.faces, R));
   const Real inlet_area = patch_area(m, "inlet");
   EXPECT_LE(inlet_area, disk * (1.0 + 1e-12));
-  EXPECT_LE(disk - inlet_area,
-            2.0 * kPi * R * sagitta(R, longest_edge(m, patch_faces(m, "inlet"))));
+  EXPECT_LE(disk - inlet_area, disk_gap_bound(m, patch_faces(m, "inlet"), R));
 }
 
 TEST(GmshPipe, RefinedFilterHasSmallerFaces) {
