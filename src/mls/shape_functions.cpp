@@ -69,6 +69,8 @@ void ShapeFunctionEvaluator::reserve(int n) {
   grow(d2w_, nn * 6);
   grow(proj_, nn * static_cast<std::size_t>(n_comp_));
   grow(out_, nn * static_cast<std::size_t>(n_comp_));
+  grow(scaled_, nn * kMaxBasisSize);
+  grow(corr_, nn * kMaxBasisSize);
 }
 
 template <class Kernel>
@@ -97,22 +99,13 @@ void ShapeFunctionEvaluator::fill_weights(const Kernel& kernel, bool need_deriva
 
 bool ShapeFunctionEvaluator::factorise(int m) {
   const int n = n_;
-  // Moment matrix M = Σ_j W_j p_j p_j^T (lower triangle, then mirrored).
+  // Moment matrix M = Σ_j W_j p_j p_j^T = A^T A with A = W^(1/2) P^T (lower triangle).
+  const Eigen::Map<const Eigen::MatrixXd> basis(basis_.data(), m, n);
+  Eigen::Map<Eigen::MatrixXd> scaled(scaled_.data(), m, n);  // A^T
+  for (int j = 0; j < n; ++j) scaled.col(j) = std::sqrt(w_[j]) * basis.col(j);
   moment_.setZero(m, m);
-  for (int j = 0; j < n; ++j) {
-    const Real wj = w_[j];
-    if (wj == 0.0) continue;
-    const Real* pj = basis_.data() + static_cast<std::size_t>(j) * m;
-    for (int a = 0; a < m; ++a) {
-      const Real t = wj * pj[a];
-      for (int b = 0; b <= a; ++b) moment_(a, b) += t * pj[b];
-    }
-  }
-  Real trace = 0.0;
-  for (int a = 0; a < m; ++a) {
-    trace += moment_(a, a);
-    for (int b = 0; b < a; ++b) moment_(b, a) = moment_(a, b);
-  }
+  moment_.selfadjointView<Eigen::Lower>().rankUpdate(scaled);
+  const Real trace = moment_.diagonal().sum();
   if (!(trace > 0.0) || !std::isfinite(trace)) return false;
 
   use_qr_ = false;
@@ -133,12 +126,7 @@ bool ShapeFunctionEvaluator::factorise(int m) {
 
   // Fallback: column-pivoted QR of the weighted design matrix A = W^(1/2) P^T (n × m).
   if (n < m) return false;
-  design_.resize(n, m);
-  for (int j = 0; j < n; ++j) {
-    const Real sw = std::sqrt(w_[j]);
-    const Real* pj = basis_.data() + static_cast<std::size_t>(j) * m;
-    for (int a = 0; a < m; ++a) design_(j, a) = sw * pj[a];
-  }
+  design_ = scaled.transpose();
   qr_.compute(design_);
   qr_r_ = qr_.matrixQR().topLeftCorner(m, m).triangularView<Eigen::Upper>();
   const Real r_max = std::abs(qr_r_(0, 0));
@@ -153,18 +141,18 @@ bool ShapeFunctionEvaluator::factorise(int m) {
   return true;
 }
 
-void ShapeFunctionEvaluator::solve_in_place(VecMax& b) const {
+void ShapeFunctionEvaluator::solve_in_place(MatMax& b) const {
   if (!use_qr_) {
     llt_.solveInPlace(b);
     return;
   }
-  // A Π = Q R  ⇒  M = A^T A = Π R^T R Π^T  ⇒  y = Π R^-1 R^-T Π^T b.
-  const int m = static_cast<int>(b.size());
-  VecMax t(m);
-  for (int a = 0; a < m; ++a) t(a) = b(qr_perm_[a]);
+  // A Π = Q R  ⇒  M = A^T A = Π R^T R Π^T  ⇒  Y = Π R^-1 R^-T Π^T B.
+  const auto m = b.rows();
+  MatMax t(m, b.cols());
+  for (Eigen::Index a = 0; a < m; ++a) t.row(a) = b.row(qr_perm_[a]);
   qr_r_.triangularView<Eigen::Upper>().transpose().solveInPlace(t);
   qr_r_.triangularView<Eigen::Upper>().solveInPlace(t);
-  for (int a = 0; a < m; ++a) b(qr_perm_[a]) = t(a);
+  for (Eigen::Index a = 0; a < m; ++a) b.row(qr_perm_[a]) = t.row(a);
 }
 
 SolveStatus ShapeFunctionEvaluator::compute(std::span<const Vec3> nodes, const Vec3& x_owner,
@@ -222,38 +210,51 @@ SolveStatus ShapeFunctionEvaluator::compute(std::span<const Vec3> nodes, const V
 
   eval_basis_derivatives(dim, degree, xi_[n], max_d, pd_.data());
 
-  // γ,α for every component, then the projections p_j^T γ,α.
-  VecMax rhs(m);
+  // γ,α = M⁻¹ (D^α p − M,α-terms) for all components, in batches of one derivative order
+  // (the full-derivative right-hand sides of order k need the projections of order < k),
+  // then the projections p_j^T γ,α. Small dense products through Eigen (no heap).
   const int n_comp = n_comp_;
   const int first2 = first_component(dim, 2);
   const int first3 = first_component(dim, 3);
-  for (int c = 0; c < n_comp; ++c) {
-    for (int a = 0; a < m; ++a) rhs(a) = pd_[c * m + a];
-    if (full && c > 0 && c < first3) {
-      // Subtract the M,α terms: Σ_j s_j p_j with s_j the weight-derivative combination.
-      int k = c - 1;
-      int l = -1;
-      if (c >= first2) second_pair(multi_index(dim, c), k, l);
-      for (int j = 0; j < n; ++j) {
-        Real s;
+  const Eigen::Map<const Eigen::MatrixXd> basis(basis_.data(), m, n);
+  const Eigen::Map<const Eigen::MatrixXd> pd(pd_.data(), m, n_comp);
+  Eigen::Map<Eigen::MatrixXd> proj(proj_.data(), n, n_comp);
+  Eigen::Map<Eigen::MatrixXd> corr(corr_.data(), n, kMaxBasisSize);
+  MatMax gamma;
+  auto run_batch = [&](int c0, int c1, bool correct) {
+    if (c1 <= c0) return;
+    const int cnt = c1 - c0;
+    gamma = pd.middleCols(c0, cnt);
+    if (correct) {
+      // Σ_j s_j p_j with s_j the weight-derivative combination of the component.
+      for (int i = 0; i < cnt; ++i) {
+        const int c = c0 + i;
         if (c < first2) {
-          s = dw_[k * n + j] * proj_[j];
+          const int k = c - 1;
+          for (int j = 0; j < n; ++j) corr(j, i) = dw_[k * n + j] * proj_[j];
         } else {
-          s = dw_[k * n + j] * proj_[(l + 1) * n + j] + dw_[l * n + j] * proj_[(k + 1) * n + j] +
-              d2w_[(c - first2) * n + j] * proj_[j];
+          int k = 0;
+          int l = 0;
+          second_pair(multi_index(dim, c), k, l);
+          for (int j = 0; j < n; ++j) {
+            corr(j, i) = dw_[k * n + j] * proj_[(l + 1) * n + j] +
+                         dw_[l * n + j] * proj_[(k + 1) * n + j] +
+                         d2w_[(c - first2) * n + j] * proj_[j];
+          }
         }
-        if (s == 0.0) continue;
-        const Real* pj = basis_.data() + static_cast<std::size_t>(j) * m;
-        for (int a = 0; a < m; ++a) rhs(a) -= s * pj[a];
       }
+      gamma.noalias() -= basis * corr.leftCols(cnt);
     }
-    solve_in_place(rhs);
-    for (int j = 0; j < n; ++j) {
-      const Real* pj = basis_.data() + static_cast<std::size_t>(j) * m;
-      Real dot = 0.0;
-      for (int a = 0; a < m; ++a) dot += pj[a] * rhs(a);
-      proj_[c * n + j] = dot;
-    }
+    solve_in_place(gamma);
+    proj.middleCols(c0, cnt).noalias() = basis.transpose() * gamma;
+  };
+  if (full) {
+    run_batch(0, 1, false);
+    run_batch(1, std::min(first2, n_comp), true);
+    run_batch(first2, std::min(first3, n_comp), true);
+    run_batch(first3, n_comp, false);
+  } else {
+    run_batch(0, n_comp, false);
   }
 
   // Coefficients in physical units.

@@ -95,12 +95,11 @@ class ShapeFunctionEvaluator {
  private:
   using MatMax =
       Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxBasisSize, kMaxBasisSize>;
-  using VecMax = Eigen::Matrix<Real, Eigen::Dynamic, 1, 0, kMaxBasisSize, 1>;
 
   template <class Kernel>
   void fill_weights(const Kernel& kernel, bool need_derivatives);
   bool factorise(int m);
-  void solve_in_place(VecMax& b) const;
+  void solve_in_place(MatMax& b) const;
   void reserve(int n);
 
   ShapeOptions options_;
@@ -112,13 +111,15 @@ class ShapeFunctionEvaluator {
 
   // Per-node work arrays, component-major ([c * n + j]); grown, never shrunk.
   std::vector<Vec3> xi_;
-  std::vector<Real> basis_;  // p_j: [j * m + i]
-  std::vector<Real> w_;      // W_j
-  std::vector<Real> dw_;     // ∂W_j/∂ξ_k: [k * n + j]
-  std::vector<Real> d2w_;    // ∂²W_j/∂ξ_k∂ξ_l, packed Hessian: [h * n + j]
-  std::vector<Real> proj_;   // p_j^T γ,α: [c * n + j]
-  std::vector<Real> out_;    // coefficients: [c * n + j]
-  std::vector<Real> pd_;     // D^α p(ξ): [c * m + i]
+  std::vector<Real> basis_;   // p_j: [j * m + i]
+  std::vector<Real> w_;       // W_j
+  std::vector<Real> dw_;      // ∂W_j/∂ξ_k: [k * n + j]
+  std::vector<Real> d2w_;     // ∂²W_j/∂ξ_k∂ξ_l, packed Hessian: [h * n + j]
+  std::vector<Real> proj_;    // p_j^T γ,α: [c * n + j]
+  std::vector<Real> out_;     // coefficients: [c * n + j]
+  std::vector<Real> pd_;      // D^α p(ξ): [c * m + i]
+  std::vector<Real> scaled_;  // W_j^(1/2) p_j: [j * m + i]
+  std::vector<Real> corr_;    // right-hand-side corrections of one batch: [i * n + j]
 
   MatMax moment_;
   Eigen::LLT<MatMax> llt_;
