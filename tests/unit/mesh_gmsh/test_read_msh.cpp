@@ -110,6 +110,43 @@ TEST(ReadMsh, HexahedraAndPrisms) {
   for (Index c = 0; c < m.n_cells(); ++c) ASSERT_GT(m.cell_volume(c), 0.0);
 }
 
+TEST(ReadMsh, ClockwiseSurfaceIsReoriented) {
+  // Gmsh writes the cells of a surface with normal -z clockwise; frazil wants them
+  // counter-clockwise (positive areas), and the mesh is the same channel.
+  const mesh::Mesh m = read_msh(kDir + "channel_cw.msh");
+  expect_channel(m);
+  for (Index c = 0; c < m.n_cells(); ++c) ASSERT_GT(m.cell_volume(c), 0.0);
+}
+
+TEST(ReadMsh, PipeTwoVolumesShareTheFilter) {
+  // pipe.geo: D = 1, L = 1, two cylinders in one "fluid" group sharing the disk x = 0.4.
+  const mesh::Mesh m = read_msh(kDir + "pipe.msh");
+  const Real R = 0.5, L = 1.0, xf = 0.4;
+  EXPECT_EQ(m.dim(), 3);
+  ASSERT_EQ(m.patches().size(), 3u);
+  EXPECT_EQ(m.find_patch("inlet")->kind, PatchKind::inlet);
+  EXPECT_EQ(m.find_patch("outlet")->kind, PatchKind::outlet);
+  EXPECT_EQ(m.find_patch("wall_side")->kind, PatchKind::wall);
+  const mesh::FaceZone* z = m.find_zone("filter");
+  ASSERT_NE(z, nullptr);
+  ASSERT_FALSE(z->faces.empty());
+  for (Index f : z->faces) {
+    ASSERT_LT(f, m.n_internal_faces());
+    EXPECT_NEAR(m.face_centroid(f).x(), xf, 1e-12);
+    EXPECT_LT((m.cell_centroid(m.owner(f)).x() - xf) * (m.cell_centroid(m.neighbour(f)).x() - xf),
+              0.0);
+  }
+  // Chord-error bounds as in test_generate.cpp.
+  const Real pi = 3.14159265358979323846;
+  const Real exact = pi * R * R * L;
+  EXPECT_LE(m.total_volume(), exact * (1 + 1e-12));
+  EXPECT_LE(exact - m.total_volume(),
+            testing::cylinder_gap_bound(m, testing::patch_faces(m, "wall_side"), R));
+  const Real disk = pi * R * R;
+  EXPECT_LE(zone_area(m, *z), disk * (1 + 1e-12));
+  EXPECT_LE(disk - zone_area(m, *z), testing::disk_gap_bound(m, z->faces, R));
+}
+
 TEST(ReadMsh, MappingOverridesTheConvention) {
   MshReadOptions options;
   options.groups["side"] = {PatchKind::symmetry, ParticleInteraction::stick, ""};
