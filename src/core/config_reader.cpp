@@ -4,6 +4,7 @@
 #include <fstream>
 #include <limits>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <tuple>
 
@@ -112,8 +113,11 @@ class Reader {
     try {
       root = toml::parse(text, std::string_view(source_name_));
     } catch (const toml::parse_error& error) {
+      const std::string_view description = error.description();
+      const bool redefinition = description.find("redefine") != std::string_view::npos;
       report(location_of(error.source(), source_name_),
-             fmt::format("TOML syntax error: {}", error.description()));
+             fmt::format("TOML syntax error: {}{}", description,
+                         redefinition ? " (a key or table may be defined only once)" : ""));
       syntax_error_ = true;
       return;
     }
@@ -125,7 +129,9 @@ class Reader {
     const SourceLocation where{"--set " + argument, 0, 0};
     const std::size_t equals = argument.find('=');
     if (equals == std::string::npos || equals == 0) {
-      report(where, "expected --set section.key=value (for example --set time.dt=1e-3)");
+      report(where, fmt::format("'{}' is not of the form section.key=value (for example "
+                                "--set time.dt=1e-3)",
+                                argument));
       return;
     }
     const std::string path = trim(argument.substr(0, equals));
@@ -165,7 +171,7 @@ class Reader {
     for (const SectionSpec& section : schema_.sections()) {
       const SourceLocation section_where = section_location(section.name);
       for (const KeySpec& key : section.keys) {
-        if (config_.has(key.full_name())) continue;
+        if (given_.count(key.full_name()) > 0 || suggested_.count(key.full_name()) > 0) continue;
         if (key.presence == Presence::defaulted) {
           config_.set(key, *key.default_value, Origin::default_value, {});
         } else if (key.presence == Presence::required) {
@@ -270,8 +276,9 @@ class Reader {
     return found;
   }
 
+  // Also remembers the suggested key: a misspelt required key is not reported missing too.
   std::string unknown_name_message(const std::string& prefix, const std::string& name,
-                                   bool is_table) const {
+                                   bool is_table) {
     const std::string path = prefix.empty() ? name : prefix + "." + name;
     const SectionSpec* section = prefix.empty() ? nullptr : schema_.find_section(prefix);
     std::vector<std::string> keys;
@@ -282,13 +289,14 @@ class Reader {
     std::vector<std::string> candidates = keys;
     candidates.insert(candidates.end(), tables.begin(), tables.end());
 
-    std::string message = prefix.empty() && is_table ? fmt::format("unknown section [{}]", path)
-                                                     : fmt::format("unknown key {}", path);
+    std::string message =
+        is_table ? fmt::format("unknown section [{}]", path) : fmt::format("unknown key {}", path);
     if (auto guess = closest_match(name, candidates)) {
       const bool guess_is_key = std::find(keys.begin(), keys.end(), *guess) != keys.end();
       const std::string guessed_path = prefix.empty() ? *guess : prefix + "." + *guess;
-      message += guess_is_key || !prefix.empty() ? fmt::format("; did you mean {}?", guessed_path)
-                                                 : fmt::format("; did you mean [{}]?", *guess);
+      message += guess_is_key ? fmt::format("; did you mean {}?", guessed_path)
+                              : fmt::format("; did you mean [{}]?", guessed_path);
+      if (guess_is_key) suggested_.insert(guessed_path);
     } else if (const auto elsewhere = sections_declaring(name); !elsewhere.empty()) {
       message += fmt::format("; '{}' is a key of {}", name, quoted_names(elsewhere, " and "));
     }
@@ -304,10 +312,11 @@ class Reader {
     return message;
   }
 
-  std::string unknown_override_message(const std::string& path) const {
+  std::string unknown_override_message(const std::string& path) {
     std::string message = fmt::format("unknown key {}", path);
     if (auto guess = closest_match(path, schema_.key_names())) {
       message += fmt::format("; did you mean {}?", *guess);
+      suggested_.insert(*guess);
     } else {
       message += "; `frazil schema` lists every key";
     }
@@ -316,6 +325,7 @@ class Reader {
 
   void convert_and_accept(const KeySpec& key, const toml::node& node, Origin origin,
                           const SourceLocation& where) {
+    given_.insert(key.full_name());  // even if invalid: do not also report it as missing
     const auto wrong_type = [&](const toml::node& culprit, const std::string& what) {
       SourceLocation at = where;
       if (origin == Origin::file) at = location_of(culprit.source(), source_name_);
@@ -355,6 +365,7 @@ class Reader {
   }
 
   void accept(const KeySpec& key, Value value, Origin origin, const SourceLocation& where) {
+    given_.insert(key.full_name());
     if (std::string problem = check_value(key, value); !problem.empty()) {
       report(where, std::move(problem));
       return;
@@ -366,9 +377,17 @@ class Reader {
                          const SourceLocation& section_where) {
     std::vector<std::string> given;
     for (const std::string& member : group) {
-      if (config_.has(section.name + "." + member)) given.push_back(member);
+      if (given_.count(section.name + "." + member) > 0) given.push_back(member);
     }
     if (given.size() == 1) return;
+    if (given.empty()) {
+      for (const std::string& member : group) {
+        if (suggested_.count(section.name + "." + member) > 0) return;  // a typo explains it
+      }
+    }
+    for (const std::string& member : given) {
+      if (!config_.has(section.name + "." + member)) return;  // already reported as invalid
+    }
     std::vector<std::string> full;
     for (const std::string& member : group) full.push_back(section.name + "." + member);
     const std::string options = quoted_names(full, " or ");
@@ -388,6 +407,8 @@ class Reader {
   ResolvedConfig config_;
   std::optional<toml::table> root_;
   bool syntax_error_ = false;
+  std::set<std::string> given_;      // keys the file or --set gave, valid or not
+  std::set<std::string> suggested_;  // keys offered as "did you mean" for a misspelt one
   std::vector<Ordered> diagnostics_;
 };
 

@@ -29,9 +29,12 @@ std::string details(const ProgressState& state) {
   const double f = std::clamp(state.fraction, 0.0, 1.0);
   const auto remaining = estimate_remaining(state);
   const double rate = state.elapsed > 0 ? static_cast<double>(state.step) / state.elapsed : 0.0;
-  return fmt::format("{:3.0f}%  step {}  {} elapsed  ETA {}  {:.3g} steps/s", 100.0 * f, state.step,
+  // Three significant digits, without switching to 1.23e+05 for fast runs.
+  const std::string rate_text =
+      rate >= 1000 ? fmt::format("{:.0f}", rate) : fmt::format("{:.3g}", rate);
+  return fmt::format("{:3.0f}%  step {}  {} elapsed  ETA {}  {} steps/s", 100.0 * f, state.step,
                      format_duration(state.elapsed), remaining ? format_duration(*remaining) : "--",
-                     rate);
+                     rate_text);
 }
 }  // namespace
 

@@ -1,0 +1,9 @@
+frazil_add_test(NAME test_app_cases LABEL unit
+  SOURCES test_malformed_cases.cpp test_case_schema.cpp test_case_format_doc.cpp
+  LIBS frazil_app_lib)
+frazil_add_test(NAME test_app_cli LABEL unit
+  SOURCES test_cli_exit_codes.cpp test_run_command.cpp
+  LIBS frazil_app_lib)
+# The CLI tests also run the built executable, as a user would.
+add_dependencies(test_app_cli frazil)
+target_compile_definitions(test_app_cli PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")

@@ -1,0 +1,51 @@
+// Phase timers accumulate per phase, keep first-use order, and summarise.
+#include <chrono>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "core/phase_timers.hpp"
+
+namespace frazil {
+namespace {
+
+TEST(PhaseTimers, AddAccumulatesSecondsAndCalls) {
+  PhaseTimers timers;
+  timers.add("fluid", 0.25);
+  timers.add("contacts", 1.0);
+  timers.add("fluid", 0.5);
+  ASSERT_EQ(timers.phases().size(), 2u);
+  EXPECT_EQ(timers.phases()[0].name, "fluid");  // first-use order
+  EXPECT_DOUBLE_EQ(timers.phases()[0].seconds, 0.75);
+  EXPECT_EQ(timers.phases()[0].calls, 2);
+  EXPECT_DOUBLE_EQ(timers.seconds("contacts"), 1.0);
+  EXPECT_DOUBLE_EQ(timers.seconds("never"), 0.0);
+}
+
+TEST(PhaseTimers, ScopesMeasureAtLeastTheirDuration) {
+  PhaseTimers timers;
+  for (int i = 0; i < 3; ++i) {
+    auto scope = timers.scope("sleep");
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_EQ(timers.phases()[0].calls, 3);
+  EXPECT_GE(timers.seconds("sleep"), 0.030);
+}
+
+TEST(PhaseTimers, SummaryTableHasTotalsMeansAndShares) {
+  PhaseTimers timers;
+  timers.add("momentum predictor", 3.0);
+  timers.add("momentum predictor", 1.0);
+  timers.add("output", 0.002);
+  const std::string table = timers.summary_table(8.0);
+  EXPECT_NE(table.find("momentum predictor         2       4.000       2.000 s   50.0%"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find("output                     1       0.002      2.000 ms    0.0%"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find("wall                               8.000"), std::string::npos) << table;
+}
+
+}  // namespace
+}  // namespace frazil
