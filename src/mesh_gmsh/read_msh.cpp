@@ -4,8 +4,11 @@
 
 #include <gmsh.h>
 
+#include <algorithm>
+#include <array>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "core/error.hpp"
 #include "mesh_gmsh/model_to_mesh.hpp"
@@ -17,7 +20,9 @@ namespace {
 
 // Checks what Gmsh would not: the file exists, is named *.msh (Gmsh picks its reader by
 // extension and would run anything else as a .geo script) and starts with a $MeshFormat
-// section of version 4.1 or 2.2 (Gmsh manual, "MSH file format").
+// section of version 4.1 or 2.2 (Gmsh manual, "MSH file format"), and ends with the end
+// marker of a section of the format ($EndElements, $EndNodes, ...): Gmsh accepts a file cut
+// inside its last $EndElements.
 void check_header(const std::filesystem::path& file) {
   const SourceLocation where{file.string()};
   std::error_code ec;
@@ -52,6 +57,37 @@ void check_header(const std::filesystem::path& file) {
   if (version == "2.2" && file_type != 0) {
     throw InputError("binary .msh version 2.2 is not supported (use 4.1 binary or 2.2 ASCII)",
                      SourceLocation{file.string(), 2});
+  }
+  // The last line must be a section end marker.
+  in.clear();
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  const std::streamoff tail_size = std::min<std::streamoff>(size, 256);
+  std::string tail(static_cast<std::size_t>(tail_size), '\0');
+  in.seekg(size - tail_size);
+  in.read(tail.data(), tail_size);
+  const std::size_t last = tail.find_last_not_of(" \t\r\n");
+  const std::size_t line_start = last == std::string::npos ? 0 : tail.find_last_of('\n', last);
+  const std::string last_line =
+      last == std::string::npos
+          ? std::string()
+          : tail.substr(line_start == std::string::npos ? 0 : line_start + 1,
+                        last + 1 - (line_start == std::string::npos ? 0 : line_start + 1));
+  static const std::array<std::string_view, 13> kEndMarkers = {"$EndMeshFormat",
+                                                               "$EndPhysicalNames",
+                                                               "$EndEntities",
+                                                               "$EndPartitionedEntities",
+                                                               "$EndNodes",
+                                                               "$EndElements",
+                                                               "$EndPeriodic",
+                                                               "$EndGhostElements",
+                                                               "$EndParametrizations",
+                                                               "$EndNodeData",
+                                                               "$EndElementData",
+                                                               "$EndElementNodeData",
+                                                               "$EndInterpolationScheme"};
+  if (std::find(kEndMarkers.begin(), kEndMarkers.end(), last_line) == kEndMarkers.end()) {
+    throw InputError("truncated file: it does not end with a section end marker ($End...)", where);
   }
 }
 

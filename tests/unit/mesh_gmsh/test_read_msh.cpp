@@ -7,6 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "core/error.hpp"
@@ -183,6 +188,25 @@ TEST(ReadMsh, ReadingPrintsNothing) {
   EXPECT_GT(m.n_cells(), 0);
 }
 
+// Every prefix of a valid file (cut every 53 bytes, in all three formats) is rejected.
+TEST(ReadMsh, EveryTruncationIsAnInputError) {
+  const std::filesystem::path cut = std::filesystem::temp_directory_path() /
+                                    ("frazil_truncated_" + std::to_string(::getpid()) + ".msh");
+  for (const char* name : {"channel_v41.msh", "channel_v41_bin.msh", "channel_v22.msh"}) {
+    std::ifstream in(kDir + name, std::ios::binary);
+    const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_GT(data.size(), 1000u);
+    for (std::size_t n = 0; n < data.size() - 1; n += 53) {
+      {
+        std::ofstream out(cut, std::ios::binary);
+        out.write(data.data(), static_cast<std::streamsize>(n));
+      }
+      EXPECT_THROW(read_msh(cut), InputError) << name << " cut at " << n << " bytes";
+    }
+  }
+  std::filesystem::remove(cut);
+}
+
 struct Malformed {
   const char* file;
   const char* fragment;
@@ -207,7 +231,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Malformed{"missing.msh", "not found"},
                       Malformed{"garbage_header.msh", "first line is not '$MeshFormat'"},
                       Malformed{"bad_version.msh", "unsupported .msh format version 3.0"},
-                      Malformed{"truncated.msh", "Could not read nodes"},
+                      Malformed{"truncated.msh", "truncated file"},
+                      Malformed{"truncated_end.msh", "truncated file"},
                       Malformed{"node_out_of_range.msh", "Unknown node 999"},
                       Malformed{"no_physical_group.msh", "is in no physical group"},
                       Malformed{"second_order.msh", "'Triangle 6' (Gmsh element type 9)"},
