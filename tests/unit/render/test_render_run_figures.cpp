@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 
 #include "core/error.hpp"
 #include "png_probe.hpp"
@@ -115,6 +116,26 @@ TEST(RunFigures, SmallCaseInSvgAndPdf) {
       } else {
         EXPECT_EQ(head, "<?xml") << p;
       }
+    }
+  }
+}
+
+TEST(RunFigures, VectorPageIsWidthOverDpiInches) {
+  // 900 x 540 px at 150 dpi: a page of 6 x 3.6 in = 432 x 259.2 pt.
+  const fs::path dir = make_results("results_page");
+  RunFigureOptions o;
+  o.figure.width_px = 900;
+  o.maps = o.contacts = o.panel = false;
+  for (ImageFormat f : {ImageFormat::svg, ImageFormat::pdf}) {
+    o.figure.format = f;
+    redraw_figures(dir, o);
+    const fs::path p = dir / "figures" / (std::string("pressure_drop.") + extension(f));
+    std::ifstream in(p, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (f == ImageFormat::svg) {
+      EXPECT_NE(text.find("width=\"432pt\" height=\"259.2pt\""), std::string::npos);
+    } else {
+      EXPECT_NE(text.find("/MediaBox [ 0 0 432 259.2 ]"), std::string::npos);
     }
   }
 }
