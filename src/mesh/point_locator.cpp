@@ -137,12 +137,18 @@ bool PointLocator::contains(Index c, const Vec3& x) const {
 }
 
 Index PointLocator::locate_by_tree(const Vec3& x) const {
-  const std::size_t k = std::min(kFallbackNeighbours, static_cast<std::size_t>(mesh_->n_cells()));
+  // Exact test on the nearest few centroids first, then on more (the containing cell's
+  // centroid is not always the nearest on stretched or skewed cells).
   std::array<std::uint32_t, kFallbackNeighbours> idx{};
   std::array<Real, kFallbackNeighbours> d2{};
-  const std::size_t found = tree_->index.knnSearch(x.data(), k, idx.data(), d2.data());
-  for (std::size_t i = 0; i < found; ++i) {
-    if (contains(static_cast<Index>(idx[i]), x)) return static_cast<Index>(idx[i]);
+  std::size_t tested = 0;
+  for (std::size_t k : {std::size_t{8}, kFallbackNeighbours}) {
+    k = std::min(k, static_cast<std::size_t>(mesh_->n_cells()));
+    const std::size_t found = tree_->index.knnSearch(x.data(), k, idx.data(), d2.data());
+    for (std::size_t i = tested; i < found; ++i) {
+      if (contains(static_cast<Index>(idx[i]), x)) return static_cast<Index>(idx[i]);
+    }
+    tested = found;
   }
   return kInvalidIndex;
 }
@@ -178,18 +184,21 @@ Index PointLocator::walk(const Vec3& x, Index start, Index* exit_face) const {
 
 Index PointLocator::locate_from(const Vec3& x, Index hint_cell, Index* exit_face) const {
   if (exit_face) *exit_face = kInvalidIndex;
-  const Index nearest = nearest_cell(x);
-  if (hint_cell < 0 || hint_cell >= mesh_->n_cells()) hint_cell = nearest;
+  const bool hinted = hint_cell >= 0 && hint_cell < mesh_->n_cells();
+  const Index start = hinted ? hint_cell : nearest_cell(x);
   Index exit = kInvalidIndex;
-  Index c = walk(x, hint_cell, &exit);
+  Index c = walk(x, start, &exit);
   if (c != kInvalidIndex) return c;
   // The walk left through a boundary face or got stuck: walk again from the tree's guess
   // (short, unless x is outside), then test the nearest cells exactly.
-  if (hint_cell != nearest) {
-    Index exit2 = kInvalidIndex;
-    c = walk(x, nearest, &exit2);
-    if (c != kInvalidIndex) return c;
-    if (exit == kInvalidIndex) exit = exit2;
+  if (hinted) {
+    const Index nearest = nearest_cell(x);
+    if (nearest != start) {
+      Index exit2 = kInvalidIndex;
+      c = walk(x, nearest, &exit2);
+      if (c != kInvalidIndex) return c;
+      if (exit == kInvalidIndex) exit = exit2;
+    }
   }
   c = locate_by_tree(x);
   if (c == kInvalidIndex && exit_face) *exit_face = exit;

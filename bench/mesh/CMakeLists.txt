@@ -1,0 +1,1 @@
+frazil_add_bench(bench_mesh SOURCES bench_mesh.cpp LIBS frazil_mesh)
