@@ -12,6 +12,10 @@
 namespace frazil::mls {
 namespace {
 
+// Below these row counts the OpenMP fork/join costs more than it saves.
+constexpr Index kMinRowsApply = 4096;
+constexpr Index kMinRowsBuild = 256;
+
 void check_sizes(const MlsOperator& op, std::span<const Real> field, std::span<Real> out,
                  std::size_t per_row, const char* what) {
   if (field.size() != static_cast<std::size_t>(op.n_columns())) {
@@ -81,7 +85,7 @@ void MlsOperator::apply_block(int first, int count, std::span<const Real> field,
   const Real* cf = coeffs_.data();
   const Index* cols = columns_.data();
   const Index* off = offsets_.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n_rows >= kMinRowsApply)
   for (Index r = 0; r < n_rows; ++r) {
     Real acc[kMaxBasisSize] = {};
     for (Index nz = off[r]; nz < off[r + 1]; ++nz) {
@@ -155,7 +159,7 @@ MlsOperator build_operator(const StencilBuilder& builder, const Stencils& stenci
   std::vector<std::uint8_t> failed(static_cast<std::size_t>(n_rows), 0);
 
   MlsStats stats;
-#pragma omp parallel
+#pragma omp parallel if (n_rows >= kMinRowsBuild)
   {
     ShapeFunctionEvaluator ev(so);
     RowScratch scratch;

@@ -11,7 +11,9 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
+#include <string>
 
 #include "core/types.hpp"
 
@@ -39,5 +41,15 @@ struct MlsStats {
     min_rcond = std::min(min_rcond, o.min_rcond);
   }
 };
+
+// One line for the caller's log, e.g.
+// "1000 points: 2 QR, 1 enlarged, 1 degree lowered, 0 nearest, min rcond 3.1e-06".
+inline std::string describe(const MlsStats& s) {
+  char rc[32];
+  std::snprintf(rc, sizeof rc, "%.2g", s.min_rcond);
+  return std::to_string(s.n_points) + " points: " + std::to_string(s.n_qr) + " QR, " +
+         std::to_string(s.n_enlarged) + " enlarged, " + std::to_string(s.n_degree_lowered) +
+         " degree lowered, " + std::to_string(s.n_nearest) + " nearest, min rcond " + rc;
+}
 
 }  // namespace frazil::mls

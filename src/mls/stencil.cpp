@@ -77,7 +77,7 @@ Stencils StencilBuilder::build(std::span<const Vec3> owners, const StencilOption
   Stencils st;
   st.offsets.assign(static_cast<std::size_t>(n) + 1, 0);
   std::vector<std::vector<Index>> per_thread(static_cast<std::size_t>(omp_get_max_threads()));
-#pragma omp parallel
+#pragma omp parallel if (n >= 1024)  // fork/join costs more for small sets
   {
     const int t = omp_get_thread_num();
     const int nt = omp_get_num_threads();

@@ -220,6 +220,9 @@ TEST(MlsOperatorFallback, CollinearPointsLowerTheDegree) {
   EXPECT_EQ(op.stats().n_enlarged, n);        // tried 9 → 14 nodes first
   EXPECT_EQ(op.stats().n_degree_lowered, n);  // then Shepard
   EXPECT_EQ(op.stats().n_nearest, 0);
+  EXPECT_EQ(
+      describe(op.stats()).rfind("20 points: 0 QR, 20 enlarged, 20 degree lowered, 0 nearest", 0),
+      0u);
   for (Index r = 0; r < op.n_rows(); ++r) {
     EXPECT_EQ(op.row_degree(r), 0);
     EXPECT_EQ(op.row_columns(r).size(), 14u);
