@@ -82,6 +82,22 @@ void expect_channel(const mesh::Mesh& m) {
   }
 }
 
+TEST(GroupSpec, NamingConventionAndOverride) {
+  EXPECT_EQ(conventional_spec("Inlet_left")->kind, PatchKind::inlet);
+  EXPECT_EQ(conventional_spec("Inlet_left")->interaction, ParticleInteraction::escape);
+  EXPECT_EQ(conventional_spec("outlet")->kind, PatchKind::outlet);
+  EXPECT_EQ(conventional_spec("WALLS")->kind, PatchKind::wall);
+  EXPECT_EQ(conventional_spec("WALLS")->interaction, ParticleInteraction::block);
+  EXPECT_EQ(conventional_spec("symmetry_z")->kind, PatchKind::symmetry);
+  EXPECT_FALSE(conventional_spec("symmetry_z")->is_zone());
+  EXPECT_EQ(conventional_spec("filter")->zone_role, "filter");
+  EXPECT_FALSE(conventional_spec("side").has_value());
+  EXPECT_FALSE(conventional_spec("in").has_value());
+  GroupMap mapping{{"wall_hot", {PatchKind::wall, ParticleInteraction::stick, ""}}};
+  EXPECT_EQ(resolve_spec(mapping, "wall_hot")->interaction, ParticleInteraction::stick);
+  EXPECT_EQ(resolve_spec(mapping, "wall_cold")->interaction, ParticleInteraction::block);
+}
+
 TEST(ReadMsh, ChannelV41Ascii) {
   expect_channel(read_msh(kDir + "channel_v41.msh"));
 }
@@ -212,38 +228,34 @@ struct Malformed {
   const char* fragment;
 };
 
-class ReadMalformed : public ::testing::TestWithParam<Malformed> {};
-
-TEST_P(ReadMalformed, ErrorNamesTheFileAndTheProblem) {
-  const std::string path = kDir + "malformed/" + GetParam().file;
-  try {
-    read_msh(path);
-    FAIL() << "expected an InputError for " << path;
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(path), std::string::npos) << what;
-    EXPECT_NE(what.find(GetParam().fragment), std::string::npos) << what;
+// One test for the whole table: each CTest entry is a process, and loading Gmsh's ~90 shared
+// libraries costs more than reading all these files.
+TEST(ReadMalformed, EachErrorNamesTheFileAndTheProblem) {
+  const Malformed cases[] = {
+      Malformed{"missing.msh", "not found"},
+      Malformed{"garbage_header.msh", "first line is not '$MeshFormat'"},
+      Malformed{"bad_version.msh", "unsupported .msh format version 3.0"},
+      Malformed{"truncated.msh", "truncated file"},
+      Malformed{"truncated_end.msh", "truncated file"},
+      Malformed{"node_out_of_range.msh", "Unknown node 999"},
+      Malformed{"no_physical_group.msh", "of entity (dimension 2, tag 2) is in no physical group"},
+      Malformed{"second_order.msh", "'Triangle 6' (Gmsh element type 9)"},
+      Malformed{"points_only.msh", "no 2D or 3D elements"},
+      Malformed{"unknown_group.msh", "physical group 'side'"},
+      Malformed{"filter_on_boundary.msh", "face zone group 'filter' has a face on the boundary"}};
+  for (const Malformed& c : cases) {
+    const std::string path = kDir + "malformed/" + c.file;
+    SCOPED_TRACE(path);
+    try {
+      read_msh(path);
+      ADD_FAILURE() << "expected an InputError";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(path), std::string::npos) << what;
+      EXPECT_NE(what.find(c.fragment), std::string::npos) << what;
+    }
   }
 }
-
-INSTANTIATE_TEST_SUITE_P(
-    Files, ReadMalformed,
-    ::testing::Values(Malformed{"missing.msh", "not found"},
-                      Malformed{"garbage_header.msh", "first line is not '$MeshFormat'"},
-                      Malformed{"bad_version.msh", "unsupported .msh format version 3.0"},
-                      Malformed{"truncated.msh", "truncated file"},
-                      Malformed{"truncated_end.msh", "truncated file"},
-                      Malformed{"node_out_of_range.msh", "Unknown node 999"},
-                      Malformed{"no_physical_group.msh", "is in no physical group"},
-                      Malformed{"second_order.msh", "'Triangle 6' (Gmsh element type 9)"},
-                      Malformed{"points_only.msh", "no 2D or 3D elements"},
-                      Malformed{"unknown_group.msh", "physical group 'side'"},
-                      Malformed{"filter_on_boundary.msh",
-                                "face zone group 'filter' has a face on the boundary"}),
-    [](const ::testing::TestParamInfo<Malformed>& info) {
-      std::string name = info.param.file;
-      return name.substr(0, name.find('.'));
-    });
 
 }  // namespace
 }  // namespace frazil::mesh_gmsh
