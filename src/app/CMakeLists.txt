@@ -1,9 +1,13 @@
 # The command line and the case set-up. frazil_app_lib holds everything but main(), so tests
 # link the same commands the executable runs.
+
+# The case schema alone (every section, src/app/schema/*.cpp): depends on frazil_core only, so
+# the case-reader fuzzer (tests/fuzz) links it without the physics modules.
 file(GLOB FRAZIL_SCHEMA_SECTIONS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/schema/*.cpp)
+add_library(frazil_case_schema case_schema.cpp ${FRAZIL_SCHEMA_SECTIONS})
+target_link_libraries(frazil_case_schema PUBLIC frazil_core PRIVATE frazil_options)
+
 add_library(frazil_app_lib
-  case_schema.cpp
-  ${FRAZIL_SCHEMA_SECTIONS}
   run_settings.cpp
   runner_registry.cpp
   runners.cpp
@@ -13,7 +17,8 @@ add_library(frazil_app_lib
   commands/check_command.cpp
   commands/schema_command.cpp
 )
-target_link_libraries(frazil_app_lib PUBLIC frazil_core CLI11::CLI11 PRIVATE frazil_options)
+target_link_libraries(frazil_app_lib PUBLIC frazil_case_schema frazil_core CLI11::CLI11
+                                      PRIVATE frazil_options)
 # Every module library that exists in this build (runners use them). OFF builds the app from
 # core alone, e.g. to work on the command line while a module does not compile.
 option(FRAZIL_APP_LINK_MODULES "Link frazil_app_lib with every module library present" ON)
@@ -24,8 +29,8 @@ if(FRAZIL_APP_LINK_MODULES)
     endif()
   endforeach()
 endif()
-if(FRAZIL_BUILD_FUZZ)
-  target_compile_options(frazil_app_lib PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+if(FRAZIL_BUILD_FUZZ)  # coverage instrumentation for libFuzzer (tests/fuzz)
+  target_compile_options(frazil_case_schema PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
 endif()
 
 add_executable(frazil main.cpp)

@@ -7,10 +7,24 @@
 namespace frazil::config {
 namespace {
 
+// Markdown text: '<' outside `code` would start an HTML tag ("results/<name>/").
+std::string prose(const std::string& text) {
+  std::string out;
+  bool in_code = false;
+  for (const char c : text) {
+    if (c == '`') in_code = !in_code;
+    if (!in_code && c == '<')
+      out += "&lt;";
+    else
+      out += c;
+  }
+  return out;
+}
+
 // Markdown table cells: '|' would end the cell.
 std::string cell(const std::string& text) {
   std::string out;
-  for (const char c : text) {
+  for (const char c : prose(text)) {
     if (c == '|')
       out += "\\|";
     else
@@ -57,7 +71,7 @@ std::string schema_markdown(const Schema& schema, const std::string& regenerate_
       "     Regenerate with: {} -->\n\n{}",
       regenerate_command, kIntroduction);
   for (const SectionSpec& section : schema.sections()) {
-    out += fmt::format("\n## [{}]\n\n{}\n\n", section.name, section.doc);
+    out += fmt::format("\n## [{}]\n\n{}\n\n", section.name, prose(section.doc));
     out += "| key | type | unit | default | allowed | description |\n";
     out += "|---|---|---|---|---|---|\n";
     for (const KeySpec& key : section.keys) {
