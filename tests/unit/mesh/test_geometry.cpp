@@ -73,6 +73,8 @@ TEST_P(ChannelGeometry, AreasPatchesAndFilter) {
     length += m.face_area(f);
   }
   EXPECT_NEAR(length, 0.5, 1e-14);
+  // Generated filter faces are owned by the upstream cell: S_f points downstream (+x).
+  for (Index f : filter->faces) EXPECT_GT(m.face_area_vector(f).x(), 0.0);
   // Grading: top row height / bottom row height = grading (quads: cell 0 vs last row).
   if (!spec.triangles) {
     const Real h0 = m.cell_volume(0) / 0.25;
@@ -110,6 +112,9 @@ TEST_P(BoxGeometry, VolumesPatchesAndFilter) {
     area += m.face_area(f);
   }
   EXPECT_NEAR(area, 2.0, 1e-13);
+  for (Index f : filter->faces) {
+    EXPECT_NEAR(m.face_area_vector(f).normalized().x(), 1.0, 1e-14);  // downstream
+  }
   // Hexes: every centroid is the box centre of its cell, on the half grid.
   if (!spec.tetrahedra) {
     for (Index c = 0; c < m.n_cells(); ++c) {

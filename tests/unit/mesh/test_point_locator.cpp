@@ -160,6 +160,25 @@ TEST_P(RandomMeshLocation, OutsidePointsDetected) {
   }
 }
 
+// A non-convex cell (the "arrow" pentagon (0,0),(4,0),(4,4),(2,1),(0,4), notch at the top):
+// the winding-number test must place points in the notch outside, points under it inside.
+TEST(PointLocator, NonConvexPolygonCell) {
+  const std::vector<Vec3> pts = {{0, 0, 0}, {4, 0, 0}, {4, 4, 0}, {2, 1, 0}, {0, 4, 0}};
+  std::vector<std::vector<Index>> faces = {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 0}};
+  const Mesh m =
+      Mesh::from_topology(2, pts, faces, std::vector<Index>(5, 0), {},
+                          {{"walls", PatchKind::wall, ParticleInteraction::block, 0, 5}}, {});
+  const PointLocator loc(m);
+  EXPECT_EQ(loc.locate(Vec3(2, 0.5, 0)), 0);    // under the notch tip
+  EXPECT_EQ(loc.locate(Vec3(0.3, 3.3, 0)), 0);  // in the left prong (its edge is at y = 3.55)
+  EXPECT_EQ(loc.locate(Vec3(3.7, 3.3, 0)), 0);  // in the right prong
+  EXPECT_EQ(loc.locate(Vec3(2, 1, 0)), 0);      // on the notch vertex
+  EXPECT_EQ(loc.locate(Vec3(2, 2, 0)), kInvalidIndex);  // in the notch: outside the domain
+  EXPECT_EQ(loc.locate(Vec3(2, 3.9, 0)), kInvalidIndex);
+  EXPECT_EQ(loc.locate(Vec3(0.5, 3.5, 0)), kInvalidIndex);  // just above the left edge
+  EXPECT_EQ(loc.locate(Vec3(5, 1, 0)), kInvalidIndex);
+}
+
 INSTANTIATE_TEST_SUITE_P(Mesh, RandomMeshLocation, ::testing::Values(0, 1, 2, 3));
 
 }  // namespace
