@@ -353,11 +353,14 @@ class Converter {
             const FaceKey key = key_of(std::span<const Index>(pts.data(), n));
             const auto [it, inserted] = faces_.emplace(key, FaceRef{g, elems[i][k], e});
             if (!inserted && it->second.group != g) {
-              fail("element " + std::to_string(elems[i][k]) + " of physical group '" + name +
-                   "' and element " + std::to_string(it->second.element) + " of group '" +
-                   groups_[it->second.group].name +
-                   "' are the same face; a face may be in one "
-                   "group only");
+              const std::string other = groups_[it->second.group].name;
+              fail(it->second.element == elems[i][k]
+                       ? "element " + std::to_string(elems[i][k]) + " of " + entity_text(d, e) +
+                             " is in the physical groups '" + other + "' and '" + name +
+                             "'; a face may be in one group only"
+                       : "element " + std::to_string(elems[i][k]) + " of group '" + name +
+                             "' and element " + std::to_string(it->second.element) + " of group '" +
+                             other + "' are the same face; a face may be in one group only");
             }
           }
         }

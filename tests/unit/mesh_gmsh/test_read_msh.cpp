@@ -242,6 +242,8 @@ TEST(ReadMalformed, EachErrorNamesTheFileAndTheProblem) {
       Malformed{"second_order.msh", "'Triangle 6' (Gmsh element type 9)"},
       Malformed{"points_only.msh", "no 2D or 3D elements"},
       Malformed{"unknown_group.msh", "physical group 'side'"},
+      Malformed{"patch_inside.msh", "patch group 'wall_mid' has an internal face"},
+      Malformed{"two_groups.msh", "is in the physical groups 'inlet' and 'wall'"},
       Malformed{"filter_on_boundary.msh", "face zone group 'filter' has a face on the boundary"}};
   for (const Malformed& c : cases) {
     const std::string path = kDir + "malformed/" + c.file;
