@@ -9,6 +9,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -137,6 +138,21 @@ TEST(ReadMsh, ClockwiseSurfaceIsReoriented) {
   const mesh::Mesh m = read_msh(kDir + "channel_cw.msh");
   expect_channel(m);
   for (Index c = 0; c < m.n_cells(); ++c) ASSERT_GT(m.cell_volume(c), 0.0);
+}
+
+TEST(ReadMsh, InvertedCellsAreReoriented) {
+  // Hand-written v2.2 files: the unit tetrahedron listed as nodes 1 3 2 4 and the unit cube
+  // listed top face first, both with negative Gmsh orientation.
+  const mesh::Mesh tet = read_msh(kDir + "inverted_tet.msh");
+  ASSERT_EQ(tet.n_cells(), 1);
+  EXPECT_EQ(tet.cell_type(0), CellType::tetra);
+  EXPECT_NEAR(tet.cell_volume(0), 1.0 / 6.0, 1e-15);
+  EXPECT_NEAR(patch_area(tet, "wall"), 1.5 + 0.5 * std::sqrt(3.0), 1e-14);
+  const mesh::Mesh hex = read_msh(kDir + "inverted_hex.msh");
+  ASSERT_EQ(hex.n_cells(), 1);
+  EXPECT_EQ(hex.cell_type(0), CellType::hexahedron);
+  EXPECT_NEAR(hex.cell_volume(0), 1.0, 1e-14);
+  EXPECT_NEAR(patch_area(hex, "wall"), 6.0, 1e-14);
 }
 
 TEST(ReadMsh, PipeTwoVolumesShareTheFilter) {
