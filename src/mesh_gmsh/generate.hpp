@@ -7,9 +7,11 @@
 //     x = x_f shared by the two cylinders on either side of it (OpenCASCADE kernel,
 //     BooleanFragments), whose triangles are internal faces forming the "filter" zone.
 // First-order elements only: triangles (optionally recombined into quads, Blossom) in 2D,
-// tetrahedra in 3D. Target size h everywhere; with filter_cell_size, a Gmsh Distance +
-// Threshold background field grades the size from filter_cell_size on the filter to h at
-// refinement_distance from it (Gmsh manual, "Specifying mesh element sizes", t10).
+// tetrahedra in 3D. Target size h everywhere; with filter_cell_size, a Gmsh Threshold
+// background field on the distance |x - x_f| grades the size linearly from filter_cell_size
+// on the filter to h at refinement_distance from it (size_field.hpp; Gmsh manual, "Specifying
+// mesh element sizes", tutorial t10).
+// Gmsh is global state: calls are serialised (session.hpp); Gmsh prints nothing.
 // Patch names match the built-in generators (mesh/mesh.hpp): 2D inlet (x = 0, inlet, escape),
 // outlet (x = L, outlet, escape), bottom and top (wall, block); 3D inlet, outlet, walls.
 // Zone: "filter", role "filter".
