@@ -195,6 +195,19 @@ TEST(MeshChecks, QualityOnShearedGrid) {
       << quality_summary(m);
 }
 
+TEST(MeshChecks, DescribeBoxWithFilter) {
+  BoxSpec spec{Vec3(0, 0, 0), Vec3(2, 1, 1), 4, 2, 3, true};
+  spec.filter_x = 1.0;
+  const Mesh m = make_box_3d(spec);
+  const std::string text = describe_mesh(m);
+  // 4 x 2 x 3 boxes of 6 tets; the filter plane x = 1 holds 2 x 3 squares of 2 triangles.
+  EXPECT_NE(text.find("dimension: 3"), std::string::npos) << text;
+  EXPECT_NE(text.find("cells: 144 (tetra 144)"), std::string::npos) << text;
+  EXPECT_NE(text.find("filter: role filter, 12 faces, area 1"), std::string::npos) << text;
+  EXPECT_NE(text.find("walls: kind wall, particles block"), std::string::npos) << text;
+  EXPECT_NE(text.find("total volume: 2"), std::string::npos) << text;
+}
+
 TEST(MeshChecks, SkewnessOfKnownPair) {
   // Cell 0 = unit square, cell 1 = [1,2]x[0,1] with its top-right corner raised: the line of
   // centres no longer crosses the shared face at its midpoint.
