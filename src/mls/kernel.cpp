@@ -9,12 +9,21 @@ namespace frazil::mls {
 KernelKind parse_kernel_kind(std::string_view name) {
   if (name == "exponential") return KernelKind::exponential;
   if (name == "cubic_spline") return KernelKind::cubic_spline;
+  if (name == "exponential_tensor") return KernelKind::exponential_tensor;
   throw InputError("mls: unknown kernel '" + std::string(name) +
-                   "' (valid: exponential, cubic_spline)");
+                   "' (valid: exponential, cubic_spline, exponential_tensor)");
 }
 
 std::string kernel_name(KernelKind kind) {
-  return kind == KernelKind::exponential ? "exponential" : "cubic_spline";
+  switch (kind) {
+    case KernelKind::exponential:
+      return "exponential";
+    case KernelKind::cubic_spline:
+      return "cubic_spline";
+    case KernelKind::exponential_tensor:
+      return "exponential_tensor";
+  }
+  return "?";
 }
 
 void validate(const KernelParams& params) {

@@ -12,8 +12,8 @@
 // owner point x_I), so they are not differentiated.
 //
 // Kernels are pure value types; choose one per batch (architecture.md: one name,
-// one file, one test): "exponential" (kernel_exponential.hpp) or "cubic_spline"
-// (kernel_cubic_spline.hpp).
+// one file, one test): "exponential" (kernel_exponential.hpp), "cubic_spline"
+// (kernel_cubic_spline.hpp) or "exponential_tensor" (kernel_tensor_product.hpp).
 
 #include <string>
 #include <string_view>
@@ -28,16 +28,17 @@ struct RadialWeight {
   Real g2 = 0.0;
 };
 
-enum class KernelKind { exponential, cubic_spline };
+enum class KernelKind { exponential, cubic_spline, exponential_tensor };
 
 // Kernel parameters (method.md §1.3). Support d_m = dilation · max_j |x_j − x_I|.
 struct KernelParams {
   KernelKind kind = KernelKind::exponential;
   Real dilation = 2.0;  // k_m [-], > 1 so the farthest stencil node keeps a non-zero weight
-  Real kappa = 3.0;     // κ = d_m / c [-], exponential kernel only; larger = more local
+  Real kappa = 3.0;     // κ = d_m / c [-], exponential kernels only; larger = more local
 };
 
-// "exponential" | "cubic_spline"; anything else throws InputError listing the valid names.
+// "exponential" | "cubic_spline" | "exponential_tensor"; anything else throws InputError listing
+// the valid names.
 KernelKind parse_kernel_kind(std::string_view name);
 std::string kernel_name(KernelKind kind);
 

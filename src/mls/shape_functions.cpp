@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "mls/kernel_cubic_spline.hpp"
 #include "mls/kernel_exponential.hpp"
+#include "mls/kernel_tensor_product.hpp"
 
 namespace frazil::mls {
 namespace {
@@ -93,6 +94,30 @@ void ShapeFunctionEvaluator::fill_weights(const Kernel& kernel, bool need_deriva
       int l = 0;
       second_pair(multi_index(dim, first2 + h), k, l);
       d2w_[h * n + j] = rw.g2 * r[k] * r[l] + (k == l ? rw.g1 : 0.0);
+    }
+  }
+}
+
+void ShapeFunctionEvaluator::fill_weights_tensor(const TensorProductKernel& kernel,
+                                                 bool need_derivatives) {
+  const int dim = options_.dim;
+  const int n = n_;
+  const bool second = need_derivatives && options_.max_derivative >= 2;
+  const int first2 = first_component(dim, 2);
+  const int n_hess = dim * (dim + 1) / 2;
+  const Vec3& xi = xi_[n];
+  Vec3 grad;
+  Mat3 hess;
+  for (int j = 0; j < n; ++j) {
+    kernel(xi_[j] - xi, w_[j], grad, hess);
+    if (!need_derivatives) continue;
+    for (int k = 0; k < dim; ++k) dw_[k * n + j] = grad[k];
+    if (!second) continue;
+    for (int h = 0; h < n_hess; ++h) {
+      int k = 0;
+      int l = 0;
+      second_pair(multi_index(dim, first2 + h), k, l);
+      d2w_[h * n + j] = hess(k, l);
     }
   }
 }
@@ -191,10 +216,20 @@ SolveStatus ShapeFunctionEvaluator::compute(std::span<const Vec3> nodes, const V
   const int max_d = options_.max_derivative;
   const bool full = options_.mode == DerivativeMode::full && max_d >= 1;
   const Real support = options_.kernel.dilation;  // d_m in ξ units (max_j |ξ_j| = 1)
-  if (options_.kernel.kind == KernelKind::exponential) {
-    fill_weights(ExponentialKernel(support, options_.kernel.kappa), full);
-  } else {
-    fill_weights(CubicSplineKernel(support), full);
+  switch (options_.kernel.kind) {
+    case KernelKind::exponential:
+      fill_weights(ExponentialKernel(support, options_.kernel.kappa), full);
+      break;
+    case KernelKind::cubic_spline:
+      fill_weights(CubicSplineKernel(support), full);
+      break;
+    case KernelKind::exponential_tensor: {
+      Vec3 extent = Vec3::Zero();
+      for (int j = 0; j < n; ++j) extent = extent.cwiseMax(xi_[j].cwiseAbs());
+      extent = extent.cwiseMax(Vec3::Constant(1e-6));
+      fill_weights_tensor(TensorProductKernel(dim, support * extent, options_.kernel.kappa), full);
+      break;
+    }
   }
 
   for (int j = 0; j < n; ++j) {

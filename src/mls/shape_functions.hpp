@@ -44,6 +44,8 @@
 
 namespace frazil::mls {
 
+class TensorProductKernel;
+
 enum class DerivativeMode { full, diffuse };
 
 struct ShapeOptions {
@@ -98,6 +100,7 @@ class ShapeFunctionEvaluator {
 
   template <class Kernel>
   void fill_weights(const Kernel& kernel, bool need_derivatives);
+  void fill_weights_tensor(const TensorProductKernel& kernel, bool need_derivatives);
   bool factorise(int m);
   void solve_in_place(MatMax& b) const;
   void reserve(int n);

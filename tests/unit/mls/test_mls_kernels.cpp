@@ -11,6 +11,7 @@
 #include "mls/kernel.hpp"
 #include "mls/kernel_cubic_spline.hpp"
 #include "mls/kernel_exponential.hpp"
+#include "mls/kernel_tensor_product.hpp"
 
 namespace frazil::mls {
 namespace {
@@ -107,15 +108,54 @@ TEST(MlsKernelCubicSpline, DerivativesMatchFiniteDifferences) {
   check_derivatives(CubicSplineKernel(1.3), 3);
 }
 
+TEST(MlsKernelExponentialTensor, ProductOfOneDimensionalKernelsAndDerivatives) {
+  const Vec3 d(1.1, 0.8, 1.4);
+  const TensorProductKernel k(3, d, 3.0);
+  Real w;
+  Vec3 g;
+  Mat3 h;
+  const Vec3 r(0.3, -0.2, 0.5);
+  k(r, w, g, h);
+  const Real expect = ExponentialKernel(d[0], 3.0)(0.3).w * ExponentialKernel(d[1], 3.0)(0.2).w *
+                      ExponentialKernel(d[2], 3.0)(0.5).w;
+  EXPECT_NEAR(w, expect, 1e-15);
+  // Finite differences of W(x_j − x) w.r.t. x.
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<Real> u(-0.6, 0.6);
+  const Vec3 xj(0.1, -0.2, 0.05);
+  const Real eps = 1e-5;
+  for (int t = 0; t < 50; ++t) {
+    const Vec3 x = xj + Vec3(u(rng), u(rng), u(rng));
+    k(xj - x, w, g, h);
+    for (int a = 0; a < 3; ++a) {
+      Vec3 e = Vec3::Zero();
+      e[a] = eps;
+      Real wp, wm;
+      Vec3 gp, gm;
+      Mat3 hp, hm;
+      k(xj - x - e, wp, gp, hp);
+      k(xj - x + e, wm, gm, hm);
+      EXPECT_NEAR(g[a], (wp - wm) / (2 * eps), 1e-7);
+      for (int b = 0; b < 3; ++b) EXPECT_NEAR(h(b, a), (gp[b] - gm[b]) / (2 * eps), 1e-6);
+    }
+  }
+  // Outside the support in one direction only: zero.
+  k(Vec3(1.2, 0.0, 0.0), w, g, h);
+  EXPECT_EQ(w, 0.0);
+}
+
 TEST(MlsKernel, NamesAndValidation) {
   EXPECT_EQ(parse_kernel_kind("exponential"), KernelKind::exponential);
   EXPECT_EQ(parse_kernel_kind("cubic_spline"), KernelKind::cubic_spline);
+  EXPECT_EQ(parse_kernel_kind("exponential_tensor"), KernelKind::exponential_tensor);
   EXPECT_EQ(kernel_name(KernelKind::cubic_spline), "cubic_spline");
+  EXPECT_EQ(kernel_name(KernelKind::exponential_tensor), "exponential_tensor");
   try {
     parse_kernel_kind("gauss");
     FAIL() << "no exception";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("exponential, cubic_spline"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("exponential, cubic_spline, exponential_tensor"),
+              std::string::npos);
   }
   KernelParams p;
   p.dilation = 1.0;

@@ -33,7 +33,7 @@ std::string case_name(const ::testing::TestParamInfo<Case>& info) {
   const Case& c = info.param;
   return std::to_string(c.dim) + "d_p" + std::to_string(c.degree) + "_" +
          testing::cloud_name(c.cloud) + (c.mode == DerivativeMode::full ? "_full" : "_diffuse") +
-         (c.kernel == KernelKind::exponential ? "_exp" : "_spline");
+         "_" + kernel_name(c.kernel);
 }
 
 class Reproduction : public ::testing::TestWithParam<Case> {};
@@ -108,6 +108,8 @@ std::vector<Case> all_cases() {
       }
       cases.push_back(
           {dim, p, CloudKind::jittered, DerivativeMode::full, KernelKind::cubic_spline});
+      cases.push_back(
+          {dim, p, CloudKind::simplex, DerivativeMode::full, KernelKind::exponential_tensor});
     }
   }
   return cases;

@@ -181,6 +181,9 @@ std::vector<Case> cases() {
     KernelParams spline;
     spline.kind = KernelKind::cubic_spline;
     out.push_back({2, p, CloudKind::jittered, spline, DerivativeMode::full, base + "_spline"});
+    KernelParams tensor;
+    tensor.kind = KernelKind::exponential_tensor;
+    out.push_back({2, p, CloudKind::jittered, tensor, DerivativeMode::full, base + "_tensor"});
   }
   return out;
 }
