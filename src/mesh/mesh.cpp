@@ -135,9 +135,11 @@ Mesh Mesh::from_csr(int dim, std::vector<Vec3> points, std::vector<Index> face_o
 
 void Mesh::check_topology() const {
   const std::size_t nf = owner_.size();
-  if (face_offset_.size() != nf + 1 || face_offset_.front() != 0) {
-    fail("face offsets (" + std::to_string(face_offset_.size()) +
-         ") must be one more than the owner list (" + std::to_string(nf) + ") and start at 0");
+  if (face_offset_.empty() || face_offset_.front() != 0) fail("face offsets must start at 0");
+  if (face_offset_.size() != nf + 1) {
+    fail("the owner list has " + std::to_string(nf) + " entries but there are " +
+         std::to_string(face_offset_.size() - 1) +
+         " faces: owner needs one entry per face, boundary faces included");
   }
   if (static_cast<std::size_t>(face_offset_.back()) != face_point_.size()) {
     fail("last face offset does not match the face point list length");

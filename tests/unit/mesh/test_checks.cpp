@@ -145,6 +145,9 @@ TEST(MeshChecks, BadIndices) {
   Topology w = tet();
   w.faces[1] = {0, 1, 1};
   expect_error(w, {"face 1", "twice"});
+  Topology o = two_squares();
+  o.owner.resize(1);  // owners of the internal faces only
+  expect_error(o, {"owner list has 1 entries", "7 faces", "one entry per face"});
 }
 
 TEST(MeshChecks, AdjacencyAndTypes) {
