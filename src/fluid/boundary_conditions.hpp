@@ -1,0 +1,78 @@
+#pragma once
+// Boundary conditions of the fluid solver per mesh patch (method.md §2.6).
+//
+//   velocity_inlet   u = u_b(x, t) (uniform, parabolic or any profile); p zero-gradient;
+//                    fixed mass flux rho u_b . S
+//   pressure_outlet  u zero-gradient; p = p_b; flux from momentum interpolation; p' = 0
+//   pressure_inlet   fixed static pressure (fixed pressure drop: p_b = p_out + dp); as outlet
+//   wall             u = u_wall (0: no-slip, else moving wall); p zero-gradient; flux 0
+//   symmetry         u.n = 0, d(u_t)/dn = 0; p zero-gradient; flux 0
+//
+// BoundaryConditions holds one PatchBc per mesh patch (same order as mesh.patches()); the
+// defaults come from the patch kinds (inlet -> velocity inlet at rest until set, outlet ->
+// pressure outlet p = 0, wall -> no-slip, symmetry -> symmetry). BoundaryFaceData is the per
+// boundary face evaluation of those conditions, refreshed at each time level.
+
+#include <functional>
+#include <string_view>
+#include <vector>
+
+#include "core/types.hpp"
+#include "mesh/mesh.hpp"
+
+namespace frazil::fluid {
+
+enum class BcType { velocity_inlet, pressure_outlet, pressure_inlet, wall, symmetry };
+
+// u_b(x, t) [m/s].
+using VelocityProfile = std::function<Vec3(const Vec3& x, Real t)>;
+
+struct PatchBc {
+  BcType type = BcType::wall;
+  VelocityProfile velocity;  // velocity_inlet; wall: optional (moving wall), empty = no-slip
+  Real pressure = 0.0;       // pressure_outlet / pressure_inlet [Pa]
+
+  static PatchBc velocity_inlet(VelocityProfile profile);
+  static PatchBc uniform_inlet(const Vec3& velocity);
+  static PatchBc pressure_outlet(Real p = 0.0);
+  static PatchBc pressure_inlet(Real p);
+  static PatchBc no_slip_wall();
+  static PatchBc moving_wall(const Vec3& wall_velocity);
+  static PatchBc symmetry();
+};
+
+// Parabolic inlet profile on a planar rectangular (3D) or straight (2D) patch with mean normal
+// speed `mean_speed` into the domain: 2D u = 6 U s (1 - s), 3D u = 36 U s (1 - s) t (1 - t),
+// s, t in [0, 1] across the patch's bounding box. Throws InputError if the patch is unknown.
+PatchBc parabolic_inlet(const mesh::Mesh& mesh, std::string_view patch, Real mean_speed);
+
+class BoundaryConditions {
+ public:
+  explicit BoundaryConditions(const mesh::Mesh& mesh);  // defaults from the patch kinds
+  // Throws InputError for an unknown patch name (listing the valid ones).
+  void set(std::string_view patch, PatchBc bc);
+  const PatchBc& of_patch(Index patch) const { return by_patch_[static_cast<std::size_t>(patch)]; }
+  Index n_patches() const { return static_cast<Index>(by_patch_.size()); }
+  Index patch_index(std::string_view patch) const;  // throws InputError if unknown
+  // True when no patch fixes the pressure (closed domain: p is defined up to a constant).
+  bool pressure_is_floating() const;
+
+ private:
+  const mesh::Mesh* mesh_;
+  std::vector<PatchBc> by_patch_;
+};
+
+// Velocity boundary condition of one face as the discretisation sees it.
+enum class FaceVelocityBc : unsigned char { dirichlet, zero_gradient, symmetry };
+
+// Per boundary face (index fb = f - n_internal_faces) evaluation of the conditions.
+struct BoundaryFaceData {
+  std::vector<FaceVelocityBc> velocity_kind;
+  std::vector<unsigned char> pressure_fixed;  // 1 where p is Dirichlet
+  std::vector<Vec3> velocity;                 // Dirichlet value (updated for symmetry faces)
+  std::vector<Real> pressure;                 // Dirichlet value where pressure_fixed
+};
+
+BoundaryFaceData evaluate_boundary(const mesh::Mesh& mesh, const BoundaryConditions& bcs, Real t);
+
+}  // namespace frazil::fluid

@@ -1,0 +1,56 @@
+#pragma once
+// Parameters of the incompressible Navier–Stokes solver (method.md §1.9–§2.7).
+//
+// Plain struct with defaults; the case reader (core/config, later) fills it from the [fluid]
+// table of case.toml, the key being the member name (e.g. `relax_velocity = 0.7`), and linear
+// solver settings from [fluid.momentum_solver] / [fluid.pressure_solver]. Units SI.
+
+#include <string>
+
+#include "core/types.hpp"
+#include "linalg/linear_solver.hpp"
+
+namespace frazil::fluid {
+
+struct FluidParams {
+  // --- physical properties -------------------------------------------------------------------
+  Real density = 1.0;    // rho [kg/m^3], > 0
+  Real viscosity = 1.0;  // mu [Pa s], > 0: used unless set_viscosity_field() gives a cell field
+
+  // --- discretisation ------------------------------------------------------------------------
+  // MLS degree p of the face reconstruction (method.md §1.7): 1 = linear (2nd-order scheme).
+  // Only p = 1 (least-squares gradient reconstruction) is available until src/mls lands.
+  int order = 1;
+  // Convective face value: (1 - central_blending) * upwind-biased reconstruction
+  // + central_blending * mean of the two reconstructions (method.md §1.9); [0, 1].
+  Real central_blending = 0.0;
+  // Include the explicit transpose viscous term mu (grad u)^T . S (method.md §1.10).
+  bool viscous_transpose = true;
+  // Viscosity in the porous Darcy sink mu/K: "fluid" (the constant `viscosity`) or "mixture"
+  // (the cell viscosity field) — method.md §4.5.
+  std::string porous_viscosity = "fluid";
+
+  // --- coupling algorithm --------------------------------------------------------------------
+  std::string algorithm = "simple";   // simple | piso (transient steps; steady is always SIMPLE)
+  std::string time_scheme = "bdf2";   // bdf1 | bdf2 (BDF2 starts with BDF1 unless a previous
+                                      // level was given by set_previous_level)
+  Real relax_velocity = 0.7;          // alpha_u in (0, 1], implicit (Patankar) relaxation
+  Real relax_pressure = 0.3;          // alpha_p in (0, 1]
+  int max_outer_iterations = 30;      // transient SIMPLE outer iterations per step, >= 1
+  int max_steady_iterations = 5000;   // steady SIMPLE iterations, >= 1
+  Real outer_tolerance = 1e-6;        // stop when all normalised residuals <= this, > 0
+  int piso_correctors = 2;            // PISO pressure correctors per step, >= 1
+  int non_orthogonal_correctors = 0;  // extra p' solves with the deferred T_f term, >= 0
+  // Stop the run (frazil::RunError) when a residual exceeds divergence_factor times its first
+  // value, or a field becomes NaN/Inf.
+  Real divergence_factor = 1e6;
+
+  // --- linear solvers (method.md §2.7) -------------------------------------------------------
+  linalg::LinearSolverSettings momentum_solver{"bicgstab_ilut", 1e-6, 0.0, 500, 1e-3, 2};
+  linalg::LinearSolverSettings pressure_solver{"cg_ic", 1e-3, 0.0, 2000, 1e-5, 10};
+};
+
+// Throws frazil::InputError naming the offending member and its allowed range.
+void validate(const FluidParams& params);
+
+}  // namespace frazil::fluid

@@ -1,0 +1,296 @@
+#include "fluid/fluid_solver.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+#include "fluid/pressure_corrector.hpp"
+
+namespace frazil::fluid {
+
+FluidSolver::FluidSolver(const mesh::Mesh& mesh, FluidParams params, BoundaryConditions bcs)
+    : mesh_(&mesh), params_(std::move(params)), bcs_(std::move(bcs)) {
+  validate(params_);
+  geom_ = build_fv_geometry(mesh);
+  pattern_ = build_fv_pattern(mesh);
+  momentum_solver_ = linalg::make_linear_solver(params_.momentum_solver);
+  pressure_solver_ = linalg::make_linear_solver(params_.pressure_solver);
+  const Index nc = mesh.n_cells();
+  const auto n = static_cast<std::size_t>(nc);
+  const auto nf = static_cast<std::size_t>(mesh.n_faces());
+  state_.u = VectorField(nc);
+  state_.u_prev_iter = state_.u_old = state_.u_old2 = state_.u;
+  state_.p.assign(n, 0.0);
+  state_.flux.assign(nf, 0.0);
+  state_.flux_prev_iter = state_.flux_old = state_.flux_old2 = state_.flux;
+  for (auto& g : state_.grad_u) g.assign(n, Vec3::Zero());
+  state_.grad_p.assign(n, Vec3::Zero());
+  state_.viscosity.assign(n, params_.viscosity);
+  state_.inv_permeability.assign(n, 0.0);
+  state_.forchheimer.assign(n, 0.0);
+  state_.source_explicit = VectorField(nc);
+  state_.source_implicit.assign(n, 0.0);
+  refresh_boundary(0.0);
+  fluxes_from_velocity();
+}
+
+FluidSolver::~FluidSolver() = default;
+
+void FluidSolver::set_boundary_condition(std::string_view patch, PatchBc bc) {
+  bcs_.set(patch, std::move(bc));
+  operators_dirty_ = true;
+  refresh_boundary(state_.time);
+}
+
+void FluidSolver::refresh_boundary(Real t) {
+  state_.boundary = evaluate_boundary(*mesh_, bcs_, t);
+}
+
+void FluidSolver::ensure_operators() {
+  if (!operators_dirty_) return;
+  const auto& b = state_.boundary;
+  std::vector<unsigned char> u_mask(b.velocity_kind.size()), p_mask(b.pressure_fixed);
+  for (std::size_t k = 0; k < u_mask.size(); ++k) {
+    u_mask[k] = b.velocity_kind[k] != FaceVelocityBc::zero_gradient ? 1 : 0;
+  }
+  grad_u_op_ = std::make_unique<LeastSquaresGradient>(*mesh_, u_mask);
+  grad_p_op_ = std::make_unique<LeastSquaresGradient>(*mesh_, p_mask);
+  operators_dirty_ = false;
+}
+
+void FluidSolver::fluxes_from_velocity() {
+  const mesh::Mesh& m = *mesh_;
+  const Index ni = m.n_internal_faces();
+  for (Index f = 0; f < m.n_faces(); ++f) {
+    const Vec3& s = m.face_area_vector(f);
+    const Index P = m.owner(f);
+    Vec3 uf = Vec3::Zero();
+    if (f < ni) {
+      const Real w = geom_.weight[f];
+      uf = w * state_.u.at(P) + (1.0 - w) * state_.u.at(m.neighbour(f));
+    } else {
+      const auto fb = static_cast<std::size_t>(f - ni);
+      switch (state_.boundary.velocity_kind[fb]) {
+        case FaceVelocityBc::dirichlet:
+          uf = state_.boundary.velocity[fb];
+          break;
+        case FaceVelocityBc::zero_gradient:
+          uf = state_.u.at(P);
+          break;
+        case FaceVelocityBc::symmetry:
+          uf = Vec3::Zero();
+          break;
+      }
+    }
+    state_.flux[f] = params_.density * uf.dot(s);
+  }
+  state_.flux_prev_iter = state_.flux;
+}
+
+void FluidSolver::set_initial_condition(const VectorField& u, const ScalarField& p) {
+  const Index nc = mesh_->n_cells();
+  if (u.size() != nc || static_cast<Index>(p.size()) != nc) {
+    throw InputError("fluid initial condition: fields must have n_cells = " + std::to_string(nc) +
+                     " entries");
+  }
+  state_.u = u;
+  state_.p = p;
+  state_.u_prev_iter = u;
+  fluxes_from_velocity();
+  ensure_operators();
+  update_pressure_gradient();
+  update_velocity_gradients();
+}
+
+void FluidSolver::set_initial_condition(const VectorFunction& u, const ScalarFunction& p) {
+  const Index nc = mesh_->n_cells();
+  VectorField uc(nc);
+  ScalarField pc(static_cast<std::size_t>(nc));
+  for (Index c = 0; c < nc; ++c) {
+    uc.set(c, u(mesh_->cell_centroid(c)));
+    pc[c] = p(mesh_->cell_centroid(c));
+  }
+  set_initial_condition(uc, pc);
+  for (Index f = 0; f < mesh_->n_internal_faces(); ++f) {
+    state_.flux[f] = params_.density * u(mesh_->face_centroid(f)).dot(mesh_->face_area_vector(f));
+  }
+  state_.flux_prev_iter = state_.flux;
+}
+
+void FluidSolver::set_previous_level(const VectorFunction& u, Real dt_old) {
+  if (!(dt_old > 0.0)) throw InputError("fluid previous level: dt_old must be > 0");
+  const Index nc = mesh_->n_cells();
+  for (Index c = 0; c < nc; ++c) state_.u_old.set(c, u(mesh_->cell_centroid(c)));
+  for (Index f = 0; f < mesh_->n_faces(); ++f) {
+    state_.flux_old[f] =
+        params_.density * u(mesh_->face_centroid(f)).dot(mesh_->face_area_vector(f));
+  }
+  state_.history = 1;
+  state_.dt_old = dt_old;
+}
+
+namespace {
+void check_size(std::size_t got, Index want, const char* what) {
+  if (static_cast<Index>(got) != want) {
+    throw InputError(std::string("fluid ") + what + ": " + std::to_string(got) + " values for " +
+                     std::to_string(want) + " cells");
+  }
+}
+}  // namespace
+
+void FluidSolver::set_viscosity_field(std::span<const Real> mu) {
+  check_size(mu.size(), mesh_->n_cells(), "viscosity field");
+  for (std::size_t c = 0; c < mu.size(); ++c) {
+    if (!(mu[c] > 0.0) || !std::isfinite(mu[c])) {
+      throw InputError("fluid viscosity field: mu = " + std::to_string(mu[c]) + " at cell " +
+                       std::to_string(c) + " (must be finite and > 0)");
+    }
+  }
+  state_.viscosity.assign(mu.begin(), mu.end());
+}
+
+void FluidSolver::set_porous_sink(std::span<const Real> inv_k, std::span<const Real> beta) {
+  check_size(inv_k.size(), mesh_->n_cells(), "porous sink 1/K");
+  check_size(beta.size(), mesh_->n_cells(), "porous sink Forchheimer coefficient");
+  for (std::size_t c = 0; c < inv_k.size(); ++c) {
+    if (!(inv_k[c] >= 0.0) || !(beta[c] >= 0.0)) {
+      throw InputError("fluid porous sink: negative or NaN coefficient at cell " +
+                       std::to_string(c));
+    }
+  }
+  state_.inv_permeability.assign(inv_k.begin(), inv_k.end());
+  state_.forchheimer.assign(beta.begin(), beta.end());
+}
+
+void FluidSolver::set_momentum_source(const VectorField& s_u, std::span<const Real> s_p) {
+  check_size(static_cast<std::size_t>(s_u.size()), mesh_->n_cells(), "explicit momentum source");
+  check_size(s_p.size(), mesh_->n_cells(), "implicit momentum source");
+  for (std::size_t c = 0; c < s_p.size(); ++c) {
+    if (!(s_p[c] >= 0.0)) {
+      throw InputError("fluid momentum source: implicit coefficient " + std::to_string(s_p[c]) +
+                       " < 0 at cell " + std::to_string(c) + " (would destabilise a_P)");
+    }
+  }
+  state_.source_explicit = s_u;
+  state_.source_implicit.assign(s_p.begin(), s_p.end());
+}
+
+void FluidSolver::update_velocity_gradients() {
+  const mesh::Mesh& m = *mesh_;
+  const Index ni = m.n_internal_faces();
+  const auto& b = state_.boundary;
+  std::vector<Real> bv(static_cast<std::size_t>(m.n_boundary_faces()));
+  for (int i = 0; i < m.dim(); ++i) {
+    for (Index f = ni; f < m.n_faces(); ++f) {
+      const auto fb = static_cast<std::size_t>(f - ni);
+      if (b.velocity_kind[fb] == FaceVelocityBc::symmetry) {
+        const Vec3 n = m.face_area_vector(f).normalized();
+        const Vec3 up = state_.u.at(m.owner(f));
+        bv[fb] = up[i] - up.dot(n) * n[i];
+      } else {
+        bv[fb] = b.velocity[fb][i];
+      }
+    }
+    grad_u_op_->apply(state_.u[i], bv, state_.grad_u[i]);
+  }
+}
+
+void FluidSolver::update_pressure_gradient() {
+  grad_p_op_->apply(state_.p, state_.boundary.pressure, state_.grad_p);
+}
+
+TimeDiscretisation FluidSolver::begin_step(Real dt) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) {
+    throw InputError("fluid step: dt = " + std::to_string(dt) + " must be finite and > 0");
+  }
+  if (state_.history >= 1) {
+    state_.u_old2 = state_.u_old;
+    state_.flux_old2 = state_.flux_old;
+  }
+  state_.u_old = state_.u;
+  state_.flux_old = state_.flux;
+  state_.history = std::min(state_.history + 1, 2);
+  TimeDiscretisation td;
+  td.dt = dt;
+  if (params_.time_scheme == "bdf2" && state_.history == 2 && state_.dt_old > 0.0) {
+    const Real w = dt / state_.dt_old;  // variable-step BDF2
+    td.beta0 = (1.0 + 2.0 * w) / (1.0 + w);
+    td.beta1 = 1.0 + w;
+    td.beta2 = -w * w / (1.0 + w);
+  }
+  refresh_boundary(state_.time + dt);
+  // Fixed boundary fluxes follow the boundary values of the new time level.
+  const Index ni = mesh_->n_internal_faces();
+  for (Index f = ni; f < mesh_->n_faces(); ++f) {
+    const auto fb = static_cast<std::size_t>(f - ni);
+    if (state_.boundary.velocity_kind[fb] == FaceVelocityBc::dirichlet) {
+      state_.flux[f] =
+          params_.density * state_.boundary.velocity[fb].dot(mesh_->face_area_vector(f));
+    }
+  }
+  return td;
+}
+
+MomentumReport FluidSolver::predict_momentum(const TimeDiscretisation& td, Real alpha_u) {
+  ensure_operators();
+  update_velocity_gradients();
+  state_.u_prev_iter = state_.u;
+  state_.flux_prev_iter = state_.flux;
+  const MomentumInputs in{*mesh_, geom_, pattern_, params_, state_, td, alpha_u};
+  assemble_momentum(in, momentum_);
+  return solve_momentum(*mesh_, momentum_, state_.grad_p, state_.boundary.velocity,
+                        *momentum_solver_, momentum_work_, state_.u);
+}
+
+void FluidSolver::correct(Real alpha_p, IterationReport& report) {
+  const mesh::Mesh& m = *mesh_;
+  compute_hbya(m, momentum_, state_.u, h_rest_by_a_, hbya_);
+  predict_face_fluxes(m, geom_, params_.density, momentum_, state_, h_rest_by_a_, prediction_);
+  const PressureInputs in{m,
+                          geom_,
+                          pattern_,
+                          state_.boundary,
+                          *grad_p_op_,
+                          bcs_.pressure_is_floating(),
+                          params_.non_orthogonal_correctors};
+  const PressureReport pr = correct_pressure(in, prediction_, *pressure_solver_, pressure_matrix_,
+                                             p_prime_, grad_p_prime_);
+  report.continuity = std::max(report.continuity, pr.continuity);
+  report.mass_imbalance = pr.mass_imbalance;
+  report.pressure_iterations += pr.iterations;
+  report.linear_solvers_converged = report.linear_solvers_converged && pr.converged;
+  state_.flux = prediction_.flux;
+  // u = HbyA - (V/a~_i) grad(p + p'); p += alpha_p p'.
+  for (int i = 0; i < m.dim(); ++i) {
+    for (Index c = 0; c < m.n_cells(); ++c) {
+      state_.u[i][c] = hbya_[i][c] - m.cell_volume(c) / momentum_.diag(i, c) *
+                                         (state_.grad_p[c][i] + grad_p_prime_[c][i]);
+    }
+  }
+  for (Index c = 0; c < m.n_cells(); ++c) state_.p[c] += alpha_p * p_prime_[c];
+  update_pressure_gradient();
+}
+
+void FluidSolver::check_divergence(const IterationReport& it, long step, int outer) {
+  const int dim = mesh_->dim();
+  const Real r = it.max_residual(dim);
+  auto fail = [&](const std::string& why) {
+    throw RunError("fluid: diverged at step " + std::to_string(step) + ", outer iteration " +
+                   std::to_string(outer) + " (" + why + "; momentum residual " +
+                   std::to_string(it.momentum_residual[0]) + ", continuity " +
+                   std::to_string(it.continuity) + ")");
+  };
+  if (!std::isfinite(r)) fail("non-finite residual");
+  if (first_residual_ <= 0.0) first_residual_ = std::max(r, 1e-300);
+  if (r > params_.divergence_factor * first_residual_) {
+    fail("residual grew by more than " + std::to_string(params_.divergence_factor));
+  }
+  for (Index c = 0; c < mesh_->n_cells(); ++c) {
+    if (!std::isfinite(state_.p[c]) || !std::isfinite(state_.u[0][c]) ||
+        !std::isfinite(state_.u[1][c])) {
+      fail("NaN/Inf in the fields at cell " + std::to_string(c));
+    }
+  }
+}
+
+}  // namespace frazil::fluid

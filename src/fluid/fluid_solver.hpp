@@ -1,0 +1,116 @@
+#pragma once
+// FluidSolver: incompressible Navier–Stokes on an unstructured Mesh, collocated cell-centred
+// finite volumes with reconstruction of degree `order` (method.md §1, §2), coupled by SIMPLE
+// (steady or transient) or PISO, BDF1/BDF2 in time.
+//
+// Usage (the coupling developer's view):
+//   FluidSolver fluid(mesh, params, bcs);
+//   fluid.set_initial_condition(u0, p0);             // optional, default rest
+//   fluid.set_viscosity_field(mu);                   // mixture viscosity per cell [Pa s]
+//   fluid.set_porous_sink(inv_K, beta);              // a_P += V (mu/K + beta |U|)
+//   fluid.set_momentum_source(S_u, S_p);             // f = S_u - S_p u  [N/m^3]
+//   StepReport r = fluid.step(dt);                   // or fluid.solve_steady()
+//   fluid.velocity(), fluid.pressure(), fluid.face_mass_flux(), fluid.pressure_gradient()
+//   fluid.flow_rate("outlet"), fluid.pressure_drop("inlet", "outlet")
+// Stages: simple_solver.cpp / piso_solver.cpp hold the algorithms, one file per stage below.
+// Divergence (NaN/Inf, residual growth by divergence_factor) throws frazil::RunError.
+
+#include <functional>
+#include <memory>
+#include <span>
+#include <string_view>
+
+#include "fluid/boundary_conditions.hpp"
+#include "fluid/fields.hpp"
+#include "fluid/fluid_params.hpp"
+#include "fluid/fluid_state.hpp"
+#include "fluid/fv_geometry.hpp"
+#include "fluid/fv_pattern.hpp"
+#include "fluid/gradient.hpp"
+#include "fluid/momentum_predictor.hpp"
+#include "fluid/rhie_chow.hpp"
+#include "fluid/step_report.hpp"
+#include "linalg/linear_solver.hpp"
+#include "mesh/mesh.hpp"
+
+namespace frazil::fluid {
+
+using VectorFunction = std::function<Vec3(const Vec3& x)>;
+using ScalarFunction = std::function<Real(const Vec3& x)>;
+
+class FluidSolver {
+ public:
+  // Throws InputError for invalid params. The mesh must outlive the solver.
+  FluidSolver(const mesh::Mesh& mesh, FluidParams params, BoundaryConditions bcs);
+  ~FluidSolver();
+
+  // --- set-up -------------------------------------------------------------------------------
+  void set_boundary_condition(std::string_view patch, PatchBc bc);
+  // Cell values (u: n_cells per component; p: n_cells). Face fluxes are interpolated.
+  void set_initial_condition(const VectorField& u, const ScalarField& p);
+  // Point values at cell centroids and face centroids (fluxes rho u(x_f) . S_f).
+  void set_initial_condition(const VectorFunction& u, const ScalarFunction& p);
+  // The level before the initial one (t0 - dt_old), so BDF2 starts without a BDF1 step.
+  void set_previous_level(const VectorFunction& u, Real dt_old);
+  void set_time(Real t) { state_.time = t; }
+
+  // --- coupling inputs (sizes n_cells; throw InputError on size mismatch or bad values) ------
+  void set_viscosity_field(std::span<const Real> mu);
+  void set_porous_sink(std::span<const Real> inv_permeability, std::span<const Real> forchheimer);
+  void set_momentum_source(const VectorField& explicit_source,
+                           std::span<const Real> implicit_coefficient);
+
+  // --- run ----------------------------------------------------------------------------------
+  StepReport step(Real dt);   // one time step with params().algorithm
+  StepReport solve_steady();  // steady SIMPLE until outer_tolerance or max_steady_iterations
+
+  // --- results ------------------------------------------------------------------------------
+  const VectorField& velocity() const { return state_.u; }
+  const ScalarField& pressure() const { return state_.p; }
+  const GradientField& pressure_gradient() const { return state_.grad_p; }
+  std::span<const Real> face_mass_flux() const { return state_.flux; }
+  Real time() const { return state_.time; }
+  const FluidParams& params() const { return params_; }
+  const mesh::Mesh& mesh() const { return *mesh_; }
+
+  // --- monitors -----------------------------------------------------------------------------
+  Real flow_rate(std::string_view patch) const;      // volume flux out of the domain [m^3/s]
+  Real mean_pressure(std::string_view patch) const;  // area-weighted face pressure [Pa]
+  Real pressure_drop(std::string_view from_patch, std::string_view to_patch) const;
+  // Area-weighted mean of p(owner side) - p(neighbour side) at the zone's faces [Pa].
+  Real pressure_drop_across_zone(std::string_view zone_name) const;
+
+ private:
+  // Stages (one file each).
+  TimeDiscretisation begin_step(Real dt);
+  void refresh_boundary(Real t);
+  void update_velocity_gradients();
+  void update_pressure_gradient();
+  void ensure_operators();
+  MomentumReport predict_momentum(const TimeDiscretisation& td, Real alpha_u);
+  void correct(Real alpha_p, IterationReport& report);
+  IterationReport simple_iteration(const TimeDiscretisation& td);
+  StepReport simple_step(const TimeDiscretisation& td);
+  StepReport piso_step(const TimeDiscretisation& td);
+  void check_divergence(const IterationReport& it, long step, int outer);
+  void fluxes_from_velocity();
+
+  const mesh::Mesh* mesh_;
+  FluidParams params_;
+  BoundaryConditions bcs_;
+  FvGeometry geom_;
+  FvPattern pattern_;
+  FluidState state_;
+  std::unique_ptr<GradientOperator> grad_u_op_, grad_p_op_;
+  bool operators_dirty_ = true;
+  std::unique_ptr<linalg::LinearSolver> momentum_solver_, pressure_solver_;
+  MomentumSystem momentum_;
+  linalg::CsrMatrix momentum_work_, pressure_matrix_;
+  VectorField h_rest_by_a_, hbya_;
+  FaceFluxPrediction prediction_;
+  ScalarField p_prime_;
+  GradientField grad_p_prime_;
+  Real first_residual_ = 0.0;
+};
+
+}  // namespace frazil::fluid

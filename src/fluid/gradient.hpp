@@ -1,0 +1,45 @@
+#pragma once
+// Cell-centred gradient operators behind one interface, so that the MLS derivative operators of
+// src/mls (degree 1-3, method.md §1.4) can replace the least-squares one without touching the
+// solver stages.
+//
+// LeastSquaresGradient: weighted linear least squares over the vertex-neighbour cells
+// (all cells sharing a point with cell P: the 3x3 block on quads) plus, for faces marked
+// Dirichlet, the boundary face centroid carrying the boundary value (method.md §1.6: Dirichlet
+// boundary nodes join the stencil, Neumann boundaries use the one-sided interior stencil):
+//   min_g  sum_j w_j (phi_j - phi_P - g . r_j)^2,  r_j = x_j - x_P,  w_j = 1/|r_j|^2.
+// Exact for linear fields on any mesh; second-order accurate on smooth meshes. The normal
+// matrices are inverted once; applying the operator is one pass over the stencil.
+
+#include <span>
+#include <vector>
+
+#include "core/types.hpp"
+#include "mesh/mesh.hpp"
+
+namespace frazil::fluid {
+
+class GradientOperator {
+ public:
+  virtual ~GradientOperator() = default;
+  // grad[c] for all cells from cell values and boundary face values (index f - n_internal;
+  // only entries of faces the operator treats as Dirichlet are read).
+  virtual void apply(std::span<const Real> cell_values, std::span<const Real> boundary_values,
+                     std::span<Vec3> grad) const = 0;
+};
+
+class LeastSquaresGradient final : public GradientOperator {
+ public:
+  // dirichlet[fb] != 0 marks boundary faces whose value joins the stencil.
+  LeastSquaresGradient(const mesh::Mesh& mesh, const std::vector<unsigned char>& dirichlet);
+  void apply(std::span<const Real> cell_values, std::span<const Real> boundary_values,
+             std::span<Vec3> grad) const override;
+
+ private:
+  // Stencil entry: source >= 0 is a cell id, source < 0 is boundary face -(source + 1).
+  std::vector<Index> offset_;
+  std::vector<Index> source_;
+  std::vector<Vec3> coeff_;
+};
+
+}  // namespace frazil::fluid

@@ -1,0 +1,226 @@
+#include "fluid/momentum_predictor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace frazil::fluid {
+
+void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
+  const mesh::Mesh& mesh = in.mesh;
+  const FvGeometry& g = in.geom;
+  const FluidState& st = in.state;
+  const FluidParams& prm = in.params;
+  const Index nc = mesh.n_cells();
+  const Index ni = mesh.n_internal_faces();
+  const int dim = mesh.dim();
+  const Real rho = prm.density;
+  const Real gamma = prm.central_blending;
+  const auto n = static_cast<std::size_t>(nc);
+
+  if (sys.matrix.nnz() != in.pattern.matrix.nnz()) sys.matrix = in.pattern.matrix;
+  sys.matrix.set_zero();
+  auto vals = sys.matrix.values();
+  std::vector<Real> a(n, 0.0);
+  for (int i = 0; i < 3; ++i) {
+    sys.diag_extra[i].assign(n, 0.0);
+    sys.rhs_rest[i].assign(n, 0.0);
+    sys.rhs_time[i].assign(n, 0.0);
+    sys.rhs_relax[i].assign(n, 0.0);
+  }
+  sys.time_coeff.assign(n, 0.0);
+  sys.time = in.time;
+  sys.alpha = in.alpha_u;
+
+  // Internal faces: upwind + two-point diffusion implicit, the rest deferred.
+  for (Index f = 0; f < ni; ++f) {
+    const Index P = mesh.owner(f), N = mesh.neighbour(f);
+    const Real F = st.flux[f];
+    const Real w = g.weight[f];
+    const Real mu_f = w * st.viscosity[P] + (1.0 - w) * st.viscosity[N];
+    const Real dcoef = mu_f * g.coeff[f];
+    a[P] += std::max(F, 0.0) + dcoef;
+    a[N] += std::max(-F, 0.0) + dcoef;
+    vals[in.pattern.owner_row[f]] += -std::max(-F, 0.0) - dcoef;
+    vals[in.pattern.neighbour_row[f]] += -std::max(F, 0.0) - dcoef;
+    const Vec3& s = mesh.face_area_vector(f);
+    std::array<Vec3, 3> gbar;
+    for (int j = 0; j < dim; ++j) gbar[j] = w * st.grad_u[j][P] + (1.0 - w) * st.grad_u[j][N];
+    for (int i = 0; i < dim; ++i) {
+      const Real uP = st.u[i][P], uN = st.u[i][N];
+      const Real uL = uP + st.grad_u[i][P].dot(g.r_owner[f]);
+      const Real uR = uN + st.grad_u[i][N].dot(g.r_neighbour[f]);
+      const Real up = F >= 0.0 ? uL : uR;
+      const Real u_ho = (1.0 - gamma) * up + gamma * 0.5 * (uL + uR);
+      const Real u_ud = F >= 0.0 ? uP : uN;
+      Real flux_corr = -F * (u_ho - u_ud) + mu_f * gbar[i].dot(g.t_vec[f]);
+      if (prm.viscous_transpose) {
+        Real tr = 0.0;
+        for (int j = 0; j < dim; ++j) tr += gbar[j][i] * s[j];
+        flux_corr += mu_f * tr;
+      }
+      sys.rhs_rest[i][P] += flux_corr;
+      sys.rhs_rest[i][N] -= flux_corr;
+    }
+  }
+
+  // Boundary faces.
+  for (Index f = ni; f < mesh.n_faces(); ++f) {
+    const auto fb = static_cast<std::size_t>(f - ni);
+    const Index P = mesh.owner(f);
+    const Real F = st.flux[f];
+    const Real mu = st.viscosity[P];
+    const Vec3& s = mesh.face_area_vector(f);
+    switch (st.boundary.velocity_kind[fb]) {
+      case FaceVelocityBc::dirichlet: {
+        const Vec3& ub = st.boundary.velocity[fb];
+        const Real dcoef = mu * g.coeff[f];
+        a[P] += dcoef;
+        for (int i = 0; i < dim; ++i) {
+          Real b = dcoef * ub[i] + mu * st.grad_u[i][P].dot(g.t_vec[f]) - F * ub[i];
+          if (prm.viscous_transpose) {
+            Real tr = 0.0;
+            for (int j = 0; j < dim; ++j) tr += st.grad_u[j][P][i] * s[j];
+            b += mu * tr;
+          }
+          sys.rhs_rest[i][P] += b;
+        }
+        break;
+      }
+      case FaceVelocityBc::zero_gradient:
+        if (F >= 0.0) {
+          a[P] += F;
+        } else {
+          for (int i = 0; i < dim; ++i) sys.rhs_rest[i][P] -= F * st.u[i][P];
+        }
+        // grad(u) . n = 0 removes the normal viscous flux, not the transpose part.
+        if (prm.viscous_transpose) {
+          for (int i = 0; i < dim; ++i) {
+            Real tr = 0.0;
+            for (int j = 0; j < dim; ++j) tr += st.grad_u[j][P][i] * s[j];
+            sys.rhs_rest[i][P] += mu * tr;
+          }
+        }
+        break;
+      case FaceVelocityBc::symmetry: {
+        const Vec3 nrm = s.normalized();
+        const Real cs = mu * mesh.face_area(f) / g.wall_distance[f];
+        for (int i = 0; i < dim; ++i) {
+          sys.diag_extra[i][P] += cs * nrm[i] * nrm[i];
+          Real other = 0.0;
+          for (int j = 0; j < dim; ++j) {
+            if (j != i) other += st.u[j][P] * nrm[j];
+          }
+          sys.rhs_rest[i][P] -= cs * nrm[i] * other;
+        }
+        break;
+      }
+    }
+  }
+
+  // Cell terms: time, sinks, sources, relaxation.
+  const bool mixture_sink = prm.porous_viscosity == "mixture";
+  for (Index c = 0; c < nc; ++c) {
+    const Real V = mesh.cell_volume(c);
+    if (in.time.dt > 0.0) {
+      const Real tc = rho * V / in.time.dt;
+      sys.time_coeff[c] = tc;
+      a[c] += tc * in.time.beta0;
+      for (int i = 0; i < dim; ++i) {
+        sys.rhs_time[i][c] = tc * (in.time.beta1 * st.u_old[i][c] +
+                                   (in.time.beta2 != 0.0 ? in.time.beta2 * st.u_old2[i][c] : 0.0));
+      }
+    }
+    const Real mu_sink = mixture_sink ? st.viscosity[c] : prm.viscosity;
+    const Real speed = st.u.at(c).norm();
+    a[c] +=
+        V * (mu_sink * st.inv_permeability[c] + st.forchheimer[c] * speed + st.source_implicit[c]);
+    for (int i = 0; i < dim; ++i) sys.rhs_rest[i][c] += V * st.source_explicit[i][c];
+  }
+  const Real alpha = in.alpha_u;
+  sys.a_tilde.resize(n);
+  const auto& diag = sys.matrix.diagonal_positions();
+  for (Index c = 0; c < nc; ++c) {
+    sys.a_tilde[c] = a[c] / alpha;
+    vals[diag[c]] = sys.a_tilde[c];
+    for (int i = 0; i < dim; ++i) {
+      sys.diag_extra[i][c] /= alpha;
+      sys.rhs_relax[i][c] = (1.0 - alpha) * sys.diag(i, c) * st.u_prev_iter[i][c];
+    }
+  }
+}
+
+namespace {
+
+// Normalised residual sum|b - A x| / (sum_P a_P * U_ref), U_ref = max |u| over all cells and
+// components (scale-free; unlike OpenFOAM's form it stays meaningful for uniform fields).
+Real normalised_residual(const linalg::CsrMatrix& m, std::span<const Real> b,
+                         std::span<const Real> x, Real u_ref) {
+  const Index n = m.n_rows();
+  const auto off = m.row_offsets();
+  const auto val = m.values();
+  const auto col = m.col_indices();
+  Real num = 0.0, den = 0.0;
+  for (Index r = 0; r < n; ++r) {
+    Real ax = 0.0;
+    for (Index k = off[r]; k < off[r + 1]; ++k) ax += val[k] * x[col[k]];
+    num += std::abs(b[r] - ax);
+    den += std::abs(m.diagonal(r));
+  }
+  return num / (den * u_ref + 1e-300);
+}
+
+}  // namespace
+
+MomentumReport solve_momentum(const mesh::Mesh& mesh, const MomentumSystem& sys,
+                              const GradientField& grad_p,
+                              const std::vector<Vec3>& boundary_velocity,
+                              linalg::LinearSolver& solver, linalg::CsrMatrix& work,
+                              VectorField& u) {
+  const Index nc = mesh.n_cells();
+  MomentumReport report;
+  std::vector<Real> b(static_cast<std::size_t>(nc));
+  if (work.nnz() != sys.matrix.nnz()) work = sys.matrix;
+  const auto& diag = sys.matrix.diagonal_positions();
+  Real u_ref = 1e-300;
+  for (int i = 0; i < mesh.dim(); ++i) {
+    for (const Real v : u[i]) u_ref = std::max(u_ref, std::abs(v));
+  }
+  for (const Vec3& ub : boundary_velocity) u_ref = std::max(u_ref, ub.norm());
+  for (int i = 0; i < mesh.dim(); ++i) {
+    std::copy(sys.matrix.values().begin(), sys.matrix.values().end(), work.values().begin());
+    for (Index c = 0; c < nc; ++c) {
+      work.values()[diag[c]] += sys.diag_extra[i][c];
+      b[c] = sys.rhs_rest[i][c] + sys.rhs_time[i][c] + sys.rhs_relax[i][c] -
+             mesh.cell_volume(c) * grad_p[c][i];
+    }
+    report.residual[i] = normalised_residual(work, b, u[i], u_ref);
+    const linalg::SolveReport r = solver.solve(work, b, u[i]);
+    report.iterations += r.iterations;
+    report.converged = report.converged && r.converged;
+  }
+  return report;
+}
+
+void compute_hbya(const mesh::Mesh& mesh, const MomentumSystem& sys, const VectorField& u,
+                  VectorField& h_rest_by_a, VectorField& hbya) {
+  const Index nc = mesh.n_cells();
+  const auto off = sys.matrix.row_offsets();
+  const auto col = sys.matrix.col_indices();
+  const auto val = sys.matrix.values();
+  if (h_rest_by_a.size() != nc) h_rest_by_a = VectorField(nc);
+  if (hbya.size() != nc) hbya = VectorField(nc);
+  for (int i = 0; i < mesh.dim(); ++i) {
+    for (Index c = 0; c < nc; ++c) {
+      Real offsum = 0.0;
+      for (Index k = off[c]; k < off[c + 1]; ++k) {
+        if (col[k] != c) offsum += val[k] * u[i][col[k]];
+      }
+      const Real ad = sys.diag(i, c);
+      const Real h_rest = sys.rhs_rest[i][c] - offsum;
+      h_rest_by_a[i][c] = h_rest / ad;
+      hbya[i][c] = (h_rest + sys.rhs_time[i][c] + sys.rhs_relax[i][c]) / ad;
+    }
+  }
+}
+
+}  // namespace frazil::fluid

@@ -1,0 +1,54 @@
+// Monitors of FluidSolver: flow rate through a patch, mean patch pressure, pressure drops
+// between patches and across a face zone (the filter). Face pressures on boundary faces are
+// the Dirichlet value where p is fixed, else the linear extrapolation p_P + grad p_P . (x_f - x_P).
+#include <string>
+
+#include "core/error.hpp"
+#include "fluid/fluid_solver.hpp"
+
+namespace frazil::fluid {
+
+Real FluidSolver::flow_rate(std::string_view patch) const {
+  const mesh::Patch& p = mesh_->patches()[static_cast<std::size_t>(bcs_.patch_index(patch))];
+  Real q = 0.0;
+  for (Index f = p.start; f < p.start + p.size; ++f) q += state_.flux[f];
+  return q / params_.density;
+}
+
+Real FluidSolver::mean_pressure(std::string_view patch) const {
+  const mesh::Patch& p = mesh_->patches()[static_cast<std::size_t>(bcs_.patch_index(patch))];
+  const Index ni = mesh_->n_internal_faces();
+  Real sum = 0.0, area = 0.0;
+  for (Index f = p.start; f < p.start + p.size; ++f) {
+    const auto fb = static_cast<std::size_t>(f - ni);
+    const Index P = mesh_->owner(f);
+    const Real pf = state_.boundary.pressure_fixed[fb]
+                        ? state_.boundary.pressure[fb]
+                        : state_.p[P] + state_.grad_p[P].dot(geom_.r_owner[f]);
+    sum += pf * mesh_->face_area(f);
+    area += mesh_->face_area(f);
+  }
+  return area > 0.0 ? sum / area : 0.0;
+}
+
+Real FluidSolver::pressure_drop(std::string_view from_patch, std::string_view to_patch) const {
+  return mean_pressure(from_patch) - mean_pressure(to_patch);
+}
+
+Real FluidSolver::pressure_drop_across_zone(std::string_view zone_name) const {
+  for (const auto& zone : mesh_->face_zones()) {
+    if (zone.name != zone_name) continue;
+    Real sum = 0.0, area = 0.0;
+    for (const Index f : zone.faces) {
+      const Index P = mesh_->owner(f), N = mesh_->neighbour(f);
+      const Real pl = state_.p[P] + state_.grad_p[P].dot(geom_.r_owner[f]);
+      const Real pr = state_.p[N] + state_.grad_p[N].dot(geom_.r_neighbour[f]);
+      sum += (pl - pr) * mesh_->face_area(f);
+      area += mesh_->face_area(f);
+    }
+    return area > 0.0 ? sum / area : 0.0;
+  }
+  throw InputError("fluid monitor: no face zone named '" + std::string(zone_name) + "'");
+}
+
+}  // namespace frazil::fluid

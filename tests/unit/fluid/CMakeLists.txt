@@ -1,0 +1,3 @@
+frazil_add_test(NAME test_fluid_operators LABEL unit
+  SOURCES test_gradient.cpp
+  LIBS frazil_fluid)
