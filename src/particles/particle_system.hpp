@@ -75,6 +75,8 @@ class ParticleSystem {
   // Force of each plane on the particles over the last step (N).
   std::span<const Vec3> plane_reaction() const { return plane_reaction_; }
   const contact::ContactRows& contact_rows() const { return problem_.rows; }
+  const contact::ContactProblem& contact_problem() const { return problem_; }
+  const contact::MultiplierCache& multiplier_cache() const { return cache_; }
   std::span<const Real> multipliers() const { return lambda_; }
   Index total_escaped() const { return total_escaped_; }
   Index total_captured() const { return total_captured_; }

@@ -3,6 +3,8 @@
 // (particles behind a wall reported; initial overlaps relaxed and counted).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "particles/analytic_fluid.hpp"
 #include "particles/particle_system.hpp"
 
@@ -110,4 +112,45 @@ TEST(BadInput, InitialOverlapsAreRelaxedAndCounted) {
   }
   EXPECT_EQ(rep.initial_overlaps, 0);
   EXPECT_EQ(sys.inspect_input().overlapping_pairs, 0);
+}
+
+namespace {
+// A general boundary (as the coupling will provide from mesh faces): one square face of side
+// 2 mm in the plane y = 0, closest point clamped to the face.
+class SquareFace final : public fp::BoundaryFaces {
+ public:
+  void find_contacts(std::span<const Vec3> x, std::span<const Real> radius, Real delta,
+                     std::vector<fp::BoundaryContact>& out) const override {
+    for (std::size_t p = 0; p < x.size(); ++p) {
+      const Vec3 c(std::clamp(x[p].x(), -1e-3, 1e-3), 0, 0);
+      const Vec3 d = x[p] - c;
+      const Real gap = d.norm() - radius[p];
+      if (gap >= delta || d.y() <= 0) continue;
+      fp::BoundaryContact b;
+      b.particle = static_cast<frazil::Index>(p);
+      b.face = 7;
+      b.normal = d / d.norm();
+      b.gap = gap;
+      out.push_back(b);
+    }
+  }
+};
+}  // namespace
+
+TEST(Boundary, GeneralFacesActAsObstacles) {
+  fp::ParticleSystem sys(dry());
+  const SquareFace face;
+  sys.set_boundary_faces(&face);
+  const Real r = 2e-4;
+  // One particle falls on the face, one passes beside its edge.
+  sys.store().add_with_density(Vec3(0, r + 50e-6, 0), Vec3(0, -0.2, 0), r, 917);
+  sys.store().add_with_density(Vec3(2e-3, r + 50e-6, 0), Vec3(0, -0.2, 0), r, 917);
+  const auto fluid = vacuum();
+  fp::StepReport rep;
+  for (int k = 0; k < 4; ++k) rep = sys.step(fluid, 1e-3);
+  EXPECT_GE(sys.store().position()[0].y(), r - rep.tolerance);
+  EXPECT_NEAR(sys.store().velocity()[0].y(), 0, 2 * rep.tolerance / 1e-3);
+  EXPECT_LT(sys.store().position()[1].y(), 0);  // missed the face
+  ASSERT_EQ(sys.contact_network().size(), 1);
+  EXPECT_EQ(sys.contact_network().face[0], 7);
 }

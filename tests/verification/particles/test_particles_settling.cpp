@@ -98,6 +98,27 @@ TEST(Settling, SchillerNaumannAtRe10ExponentialIntegrator) {
   }
 }
 
+TEST(Settling, AddedMassSlowsTransientNotTerminalVelocity) {
+  // Stokes regime: v(t) = U (1 - exp(-t/tau)), tau = m_eff/(3 pi mu d); with added mass
+  // m_eff = (rho_P + C_A rho_C) V (method.md §3.1): 46 % slower transient, same U.
+  const Real d = 20e-6, u_stokes = (kRhoP - kRhoF) * kG * d * d / (18 * kMu);
+  for (Real ca : {0.0, 0.5}) {
+    fp::ParticleSystemConfig c;
+    c.added_mass_coefficient = ca;
+    fp::ParticleSystem sys(c);
+    sys.store().add_with_density(Vec3::Zero(), Vec3::Zero(), d / 2, kRhoP);
+    fp::AnalyticFluidParams fpar;
+    const fp::AnalyticFluid fluid(fpar);
+    const Real tau = (kRhoP + ca * kRhoF) * d * d / (18 * kMu);
+    const Real dt = tau / 20;
+    for (int k = 0; k < 20; ++k) sys.step(fluid, dt);  // t = tau
+    const Real v = -sys.store().velocity()[0].y();
+    EXPECT_NEAR(v / (u_stokes * (1 - std::exp(-1.0))), 1, 2e-3) << "C_A = " << ca;
+    for (int k = 0; k < 400; ++k) sys.step(fluid, dt);
+    EXPECT_NEAR(-sys.store().velocity()[0].y() / u_stokes, 1, 2e-3) << "C_A = " << ca;
+  }
+}
+
 TEST(Settling, ExplicitSchemeErrorTable) {
   // Paper law (eq. 7) and its terminal velocity; d = 400 um ice (tau_p = 8.15 ms).
   const Real d = 400e-6, tau = tau_p(d);

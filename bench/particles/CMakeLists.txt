@@ -1,0 +1,2 @@
+frazil_add_bench(bench_particles_contact SOURCES bench_particles_contact.cpp LIBS frazil_particles)
+frazil_add_bench(bench_particles_pour SOURCES bench_particles_pour.cpp LIBS frazil_particles)
