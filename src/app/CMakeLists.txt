@@ -23,8 +23,8 @@ target_link_libraries(frazil_app_lib PUBLIC frazil_case_schema frazil_core CLI11
 # core alone, e.g. to work on the command line while a module does not compile.
 option(FRAZIL_APP_LINK_MODULES "Link frazil_app_lib with every module library present" ON)
 if(FRAZIL_APP_LINK_MODULES)
-  foreach(module mesh mls linalg fluid particles coupling io render)
-    if(TARGET frazil_${module})
+  foreach(module IN LISTS FRAZIL_MODULES)  # the top-level list, in dependency order
+    if(NOT module MATCHES "^(core|app)$" AND TARGET frazil_${module})
       target_link_libraries(frazil_app_lib PUBLIC frazil_${module})
     endif()
   endforeach()

@@ -6,7 +6,7 @@ namespace frazil::app::schema {
 void declare_case(config::Schema& schema) {
   auto section = schema.section("case", "What the case is and which runner `frazil run` uses.");
   section.string("name").file_name().required().doc(
-      "Name of the case; results go to results/<name>/ unless output.directory or --out says "
+      "Name of the case; results go to `results/<name>/` unless `output.directory` or `--out` says "
       "otherwise.");
   section.string("kind").non_empty().required().doc(
       "Which runner executes the case; `frazil run` on an unknown kind lists the available ones.");

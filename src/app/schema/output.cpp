@@ -9,7 +9,8 @@ void declare_output(config::Schema& schema) {
   section.string("directory")
       .non_empty()
       .optional()
-      .doc("Results folder; default results/<case.name>/. `frazil run --out DIR` overrides both.");
+      .doc(
+          "Results folder; default `results/<case.name>/`. `frazil run --out DIR` overrides both.");
   section.integer("every_steps")
       .positive()
       .default_value(10)
