@@ -7,6 +7,7 @@ function(frazil_add_test)
   endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest_main frazil_options)
+  target_include_directories(${T_NAME} PRIVATE ${CMAKE_SOURCE_DIR}/tests)  # tests/common/*.hpp
   target_compile_definitions(${T_NAME} PRIVATE
     FRAZIL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" FRAZIL_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
   gtest_discover_tests(${T_NAME}
