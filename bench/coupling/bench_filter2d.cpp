@@ -1,7 +1,10 @@
 // The full filter case (issue 8 "Benchmarks"): wall time, time per stage, steps per second.
 // One iteration (the case is long); environment knobs for a shorter or the paper-mode run:
 //   FRAZIL_FILTER_STEPS (default 3000), FRAZIL_FILTER_MODE (consistent | paper),
-//   FRAZIL_FILTER_OUT (default results/filter2d_<mode>).
+//   FRAZIL_FILTER_OUT (default results/filter2d_<mode>),
+//   FRAZIL_FILTER_SHORT=1: the regression test's short channel (2 cm x 1 cm, filter at 1 cm,
+//   50 000 ppm, 400 steps, snapshots at 0.1, 0.2, 0.4 s);
+//   FRAZIL_FILTER_PLOT=DIR: only (re)draw the figures of the results folder DIR (a partial run).
 // It also writes the figure data (render/figure_data.hpp) at the snapshot times and draws the
 // run's figures at the end (render/run_figures.hpp), so that it doubles as the demo driver
 // until the app's runner calls run_filter_case.
@@ -49,7 +52,23 @@ render::Snapshot to_render(const coupling::FilterSnapshot& s) {
 }
 
 void BM_FilterCase(benchmark::State& state) {
+  if (const char* dir = std::getenv("FRAZIL_FILTER_PLOT")) {
+    for (auto _ : state)
+      for (const auto& f : render::redraw_figures(dir))
+        std::cerr << "figure: " << f.string() << "\n";
+    return;
+  }
   coupling::FilterCaseParams p;
+  if (std::getenv("FRAZIL_FILTER_SHORT")) {
+    p.length = 0.02;
+    p.height = 0.01;
+    p.filter_x = 0.01;
+    p.nx = 20;
+    p.ny = 10;
+    p.injection.concentration_ppm = 50000;
+    p.steps = 400;
+    p.snapshot_times = {0.1, 0.2, 0.4};
+  }
   if (const char* s = std::getenv("FRAZIL_FILTER_STEPS")) p.steps = std::atol(s);
   const std::string mode =
       std::getenv("FRAZIL_FILTER_MODE") ? std::getenv("FRAZIL_FILTER_MODE") : "consistent";

@@ -1,5 +1,6 @@
 #include "coupling/interpolation.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include <Eigen/LU>
@@ -20,16 +21,35 @@ VelocityInterpolator::VelocityInterpolator(const mesh::Mesh& mesh, Interpolation
   inv_moment_.assign(static_cast<std::size_t>(n), Mat3::Zero());
   grad_.assign(static_cast<std::size_t>(n), Mat3::Zero());
   u_.assign(static_cast<std::size_t>(n), Vec3::Zero());
+  stencil_offset_.assign(1, 0);
+  std::vector<Index> st;
   for (Index c = 0; c < n; ++c) {
-    Mat3 m = Mat3::Zero();
-    for (Index nb : mesh.cell_cells(c)) {
-      const Vec3 d = mesh.cell_centroid(nb) - mesh.cell_centroid(c);
-      m += d * d.transpose() / d.squaredNorm();
+    // Face neighbours; if they do not span the space (a corner triangle has one), the
+    // neighbours of the neighbours too.
+    for (int ring = 1; ring <= 2; ++ring) {
+      st.clear();
+      for (Index nb : mesh.cell_cells(c)) st.push_back(nb);
+      if (ring == 2) {
+        const std::size_t first = st.size();
+        for (std::size_t k = 0; k < first; ++k)
+          for (Index nb2 : mesh.cell_cells(st[k]))
+            if (nb2 != c && std::find(st.begin(), st.end(), nb2) == st.end()) st.push_back(nb2);
+      }
+      Mat3 m = Mat3::Zero();
+      for (Index nb : st) {
+        const Vec3 d = mesh.cell_centroid(nb) - mesh.cell_centroid(c);
+        m += d * d.transpose() / d.squaredNorm();
+      }
+      if (mesh.dim() == 2) m(2, 2) = 1;  // z stays out of the fit
+      const Eigen::FullPivLU<Mat3> lu(m);
+      if (lu.isInvertible() || ring == 2) {
+        inv_moment_[static_cast<std::size_t>(c)] =
+            lu.isInvertible() ? Mat3(lu.inverse()) : Mat3::Zero();
+        break;
+      }
     }
-    if (mesh.dim() == 2) m(2, 2) = 1;  // z stays out of the fit
-    const Eigen::FullPivLU<Mat3> lu(m);
-    inv_moment_[static_cast<std::size_t>(c)] =
-        lu.isInvertible() ? Mat3(lu.inverse()) : Mat3::Zero();
+    stencil_.insert(stencil_.end(), st.begin(), st.end());
+    stencil_offset_.push_back(static_cast<Index>(stencil_.size()));
   }
 }
 
@@ -41,7 +61,8 @@ void VelocityInterpolator::update(const fluid::VectorField& u) {
   for (Index c = 0; c < n; ++c) {
     Mat3 rhs = Mat3::Zero();  // sum w d (u_n - u_c)^T
     const Vec3 uc = u_[static_cast<std::size_t>(c)];
-    for (Index nb : mesh_->cell_cells(c)) {
+    for (Index k = stencil_offset_[c]; k < stencil_offset_[c + 1]; ++k) {
+      const Index nb = stencil_[static_cast<std::size_t>(k)];
       const Vec3 d = mesh_->cell_centroid(nb) - mesh_->cell_centroid(c);
       rhs += d * (u_[static_cast<std::size_t>(nb)] - uc).transpose() / d.squaredNorm();
     }

@@ -5,7 +5,9 @@
 //              u(x_p) = u_I + (grad u)_I (x_p - x_I),
 //              with the cell gradient from a weighted least-squares fit over the face
 //              neighbours (weights 1/|d|^2; Jasak 1996 §3.3, the gradient the FV solver
-//              uses for its linear reconstruction). Exact for linear fields in the interior.
+//              uses for its linear reconstruction), extended to the neighbours' neighbours
+//              where the face neighbours do not span the space (corner triangles).
+//              Exact for linear fields.
 //   host_cell  zeroth order (the host cell's value): the baseline of the tests.
 // The pressure gradient at the particle is the fluid solver's cell gradient of the host.
 // The fluid solver does not expose its velocity gradients, so they are recomputed here
@@ -39,7 +41,8 @@ class VelocityInterpolator {
  private:
   const mesh::Mesh* mesh_;
   InterpolationKind kind_;
-  std::vector<Mat3> inv_moment_;  // (sum w d d^T)^-1 per cell
+  std::vector<Mat3> inv_moment_;                 // (sum w d d^T)^-1 per cell
+  std::vector<Index> stencil_offset_, stencil_;  // CSR: face neighbours (2-ring if needed)
   std::vector<Vec3> u_;
   std::vector<Mat3> grad_;
 };
