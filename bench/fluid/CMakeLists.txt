@@ -1,0 +1,1 @@
+frazil_add_bench(bench_fluid_simple SOURCES bench_simple.cpp LIBS frazil_fluid)

@@ -1,0 +1,93 @@
+// FluidSolver basics: input errors are typed, uniform plug flow is reproduced exactly by
+// steady SIMPLE and transient PISO (symmetry walls), monitors give the imposed flow rate, and
+// the corrected face fluxes are divergence-free.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "fluid/fluid_solver.hpp"
+#include "fluid/pressure_corrector.hpp"
+
+namespace frazil::fluid {
+namespace {
+
+mesh::Mesh channel() {
+  return mesh::make_channel_2d({2.0, 1.0, 10, 5, 1.0, false, std::nullopt});
+}
+
+BoundaryConditions plug_bcs(const mesh::Mesh& m) {
+  BoundaryConditions bcs(m);
+  bcs.set("inlet", PatchBc::uniform_inlet(Vec3(0.5, 0, 0)));
+  bcs.set("bottom", PatchBc::symmetry());
+  bcs.set("top", PatchBc::symmetry());
+  return bcs;
+}
+
+TEST(FluidSolver, InvalidInputsAreInputErrors) {
+  const mesh::Mesh m = channel();
+  FluidParams p;
+  p.relax_velocity = 0.0;
+  EXPECT_THROW(FluidSolver(m, p, BoundaryConditions(m)), InputError);
+  p = FluidParams{};
+  p.algorithm = "pimple";
+  EXPECT_THROW(FluidSolver(m, p, BoundaryConditions(m)), InputError);
+  p = FluidParams{};
+  p.order = 2;  // not available yet: must say so, not run order 1 silently
+  EXPECT_THROW(FluidSolver(m, p, BoundaryConditions(m)), InputError);
+  BoundaryConditions bcs(m);
+  EXPECT_THROW(bcs.set("nozzle", PatchBc::no_slip_wall()), InputError);
+  EXPECT_THROW(bcs.set("inlet", PatchBc::velocity_inlet({})), InputError);
+  FluidSolver s(m, FluidParams{}, bcs);
+  const std::vector<Real> short_field(3, 1.0);
+  EXPECT_THROW(s.set_viscosity_field(short_field), InputError);
+  std::vector<Real> neg(static_cast<std::size_t>(m.n_cells()), 0.0);
+  neg[2] = -1.0;
+  EXPECT_THROW(s.set_porous_sink(neg, neg), InputError);
+  EXPECT_THROW(s.step(-1.0), InputError);
+}
+
+TEST(FluidSolver, SteadySimpleReproducesPlugFlow) {
+  const mesh::Mesh m = channel();
+  FluidParams p;
+  p.outer_tolerance = 1e-10;
+  FluidSolver s(m, p, plug_bcs(m));
+  const StepReport r = s.solve_steady();
+  ASSERT_TRUE(r.converged);
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    EXPECT_NEAR(s.velocity()[0][c], 0.5, 1e-8);
+    EXPECT_NEAR(s.velocity()[1][c], 0.0, 1e-8);
+    EXPECT_NEAR(s.pressure()[c], 0.0, 1e-8);
+  }
+  EXPECT_NEAR(s.flow_rate("outlet"), 0.5, 1e-8);   // U * H, outward
+  EXPECT_NEAR(s.flow_rate("inlet"), -0.5, 1e-12);  // inward
+  EXPECT_LT(
+      mass_imbalance(m, std::vector<Real>(s.face_mass_flux().begin(), s.face_mass_flux().end())),
+      1e-8);
+}
+
+TEST(FluidSolver, PisoReproducesPlugFlow) {
+  const mesh::Mesh m = channel();
+  FluidParams p;
+  p.algorithm = "piso";
+  p.pressure_solver.rel_tolerance = 1e-10;
+  p.momentum_solver.rel_tolerance = 1e-10;
+  FluidSolver s(m, p, plug_bcs(m));
+  s.set_initial_condition([](const Vec3&) { return Vec3(0.5, 0, 0); },
+                          [](const Vec3&) { return 0.0; });
+  for (int k = 0; k < 5; ++k) s.step(0.1);
+  EXPECT_NEAR(s.time(), 0.5, 1e-12);
+  for (Index c = 0; c < m.n_cells(); ++c) EXPECT_NEAR(s.velocity()[0][c], 0.5, 1e-7);
+}
+
+TEST(FluidSolver, NonFiniteSourceStopsTheRunWithRunError) {
+  const mesh::Mesh m = channel();
+  FluidSolver s(m, FluidParams{}, plug_bcs(m));
+  VectorField src(m.n_cells());
+  src[0][3] = std::nan("");
+  s.set_momentum_source(src, std::vector<Real>(static_cast<std::size_t>(m.n_cells()), 0.0));
+  EXPECT_THROW(s.solve_steady(), RunError);
+}
+
+}  // namespace
+}  // namespace frazil::fluid

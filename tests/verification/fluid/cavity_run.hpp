@@ -1,0 +1,102 @@
+#pragma once
+// Lid-driven cavity set-up and the comparison with Ghia et al. (references.md §1): unit square,
+// lid u = 1 at y = 1, rho = 1, mu = 1/Re, steady SIMPLE. Centreline profiles are taken from the
+// two cell columns (rows) next to x = 0.5 (y = 0.5), with the wall values at the ends, and
+// interpolated with cubic Lagrange polynomials at Ghia's coordinates.
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "fluid/fluid_solver.hpp"
+#include "ghia_tables.hpp"
+
+namespace frazil::fluid::testing {
+
+struct CavityResult {
+  double max_du = 0.0, max_dv = 0.0;
+  int iterations = 0;
+  bool converged = false;
+};
+
+// Cubic Lagrange interpolation in a sorted (x, y) table.
+inline double cubic_at(const std::vector<double>& x, const std::vector<double>& y, double t) {
+  const auto n = static_cast<long>(x.size());
+  long k = std::upper_bound(x.begin(), x.end(), t) - x.begin() - 2;
+  k = std::clamp(k, 0L, n - 4);
+  double s = 0.0;
+  for (long i = k; i < k + 4; ++i) {
+    double l = 1.0;
+    for (long j = k; j < k + 4; ++j) {
+      if (j != i) l *= (t - x[j]) / (x[i] - x[j]);
+    }
+    s += l * y[i];
+  }
+  return s;
+}
+
+inline CavityResult run_cavity(Index n, double re, bool triangles = false, double relax_u = 0.8,
+                               double relax_p = 0.3, double tolerance = 1e-7) {
+  const mesh::Mesh m = mesh::make_channel_2d({1.0, 1.0, n, n, 1.0, triangles, std::nullopt});
+  FluidParams prm;
+  prm.density = 1.0;
+  prm.viscosity = 1.0 / re;
+  prm.relax_velocity = relax_u;
+  prm.relax_pressure = relax_p;
+  prm.outer_tolerance = tolerance;
+  prm.max_steady_iterations = 20000;
+  prm.momentum_solver.rel_tolerance = 1e-6;
+  prm.pressure_solver.rel_tolerance = 1e-6;
+  BoundaryConditions bcs(m);
+  bcs.set("inlet", PatchBc::no_slip_wall());
+  bcs.set("outlet", PatchBc::no_slip_wall());
+  bcs.set("bottom", PatchBc::no_slip_wall());
+  bcs.set("top", PatchBc::moving_wall(Vec3(1.0, 0.0, 0.0)));
+  FluidSolver s(m, prm, bcs);
+  const StepReport r = s.solve_steady();
+  CavityResult out;
+  out.iterations = r.outer_iterations;
+  out.converged = r.converged;
+  // Centreline profiles: average of the cells whose centroids straddle the line (quads: exact
+  // midpoint interpolation; triangles: inverse-distance of the nearest cells in a thin band).
+  const double h = 1.0 / static_cast<double>(n);
+  std::vector<std::pair<double, double>> pu{{0.0, 0.0}, {1.0, 1.0}}, pv{{0.0, 0.0}, {1.0, 0.0}};
+  std::vector<double> su(static_cast<std::size_t>(n), 0.0), wu(su.size(), 0.0), sv(su), wv(su);
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    const Vec3& x = m.cell_centroid(c);
+    const auto row = static_cast<std::size_t>(std::min<double>(std::floor(x.y() / h), n - 1.0));
+    const auto col = static_cast<std::size_t>(std::min<double>(std::floor(x.x() / h), n - 1.0));
+    if (std::abs(x.x() - 0.5) < h) {
+      const double w = h - std::abs(x.x() - 0.5);
+      su[row] += w * s.velocity()[0][c];
+      wu[row] += w;
+    }
+    if (std::abs(x.y() - 0.5) < h) {
+      const double w = h - std::abs(x.y() - 0.5);
+      sv[col] += w * s.velocity()[1][c];
+      wv[col] += w;
+    }
+  }
+  for (std::size_t k = 0; k < su.size(); ++k) {
+    const double xc = (static_cast<double>(k) + 0.5) * h;
+    if (wu[k] > 0) pu.emplace_back(xc, su[k] / wu[k]);
+    if (wv[k] > 0) pv.emplace_back(xc, sv[k] / wv[k]);
+  }
+  std::sort(pu.begin(), pu.end());
+  std::sort(pv.begin(), pv.end());
+  std::vector<double> xu, yu, xv, yv;
+  for (const auto& [a, b] : pu) xu.push_back(a), yu.push_back(b);
+  for (const auto& [a, b] : pv) xv.push_back(a), yv.push_back(b);
+  const bool high = re > 500.0;
+  for (const auto& g : kGhiaU) {
+    out.max_du =
+        std::max(out.max_du, std::abs(cubic_at(xu, yu, g.coord) - (high ? g.re1000 : g.re100)));
+  }
+  for (const auto& g : kGhiaV) {
+    out.max_dv =
+        std::max(out.max_dv, std::abs(cubic_at(xv, yv, g.coord) - (high ? g.re1000 : g.re100)));
+  }
+  return out;
+}
+
+}  // namespace frazil::fluid::testing
