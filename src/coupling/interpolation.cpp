@@ -57,7 +57,6 @@ void VelocityInterpolator::update(const fluid::VectorField& u) {
   const Index n = mesh_->n_cells();
   for (Index c = 0; c < n; ++c) u_[static_cast<std::size_t>(c)] = u.at(c);
   if (kind_ == InterpolationKind::host_cell) return;
-#pragma omp parallel for schedule(static)
   for (Index c = 0; c < n; ++c) {
     Mat3 rhs = Mat3::Zero();  // sum w d (u_n - u_c)^T
     const Vec3 uc = u_[static_cast<std::size_t>(c)];

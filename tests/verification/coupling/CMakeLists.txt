@@ -1,0 +1,4 @@
+frazil_add_test(NAME test_coupling_ergun LABEL verification
+  SOURCES test_coupling_ergun.cpp LIBS frazil_coupling)
+frazil_add_test(NAME test_coupling_balance LABEL verification
+  SOURCES test_coupling_balance.cpp LIBS frazil_coupling)
