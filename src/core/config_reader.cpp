@@ -1,6 +1,7 @@
 #include "core/config_reader.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <limits>
 #include <optional>
@@ -103,6 +104,44 @@ std::optional<double> as_number(const toml::node& node) {
   return std::nullopt;
 }
 
+// Whether `text` is well-formed UTF-8 (no overlong forms, surrogates or values past U+10FFFF).
+// toml++ checks files; --set arguments come straight from the command line.
+bool is_utf8(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    std::size_t length = 0;
+    std::uint32_t code = 0;
+    if (byte < 0x80) {
+      ++i;
+      continue;
+    } else if ((byte & 0xE0) == 0xC0) {
+      length = 2;
+      code = byte & 0x1F;
+    } else if ((byte & 0xF0) == 0xE0) {
+      length = 3;
+      code = byte & 0x0F;
+    } else if ((byte & 0xF8) == 0xF0) {
+      length = 4;
+      code = byte & 0x07;
+    } else {
+      return false;
+    }
+    if (i + length > text.size()) return false;
+    for (std::size_t k = 1; k < length; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + k]);
+      if ((next & 0xC0) != 0x80) return false;
+      code = (code << 6) | (next & 0x3F);
+    }
+    constexpr std::uint32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
+    if (code < kSmallest[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) {
+      return false;
+    }
+    i += length;
+  }
+  return true;
+}
+
 class Reader {
  public:
   Reader(const Schema& schema, const std::string& source_name)
@@ -126,6 +165,10 @@ class Reader {
   }
 
   void apply_override(const std::string& argument) {
+    if (!is_utf8(argument)) {
+      report(SourceLocation{"--set", 0, 0}, "the argument is not valid UTF-8 text");
+      return;
+    }
     const SourceLocation where{"--set " + argument, 0, 0};
     const std::size_t equals = argument.find('=');
     if (equals == std::string::npos || equals == 0) {

@@ -106,6 +106,17 @@ TEST(ConfigOverrides, BareStringsForStringAndEnumKeysOnly) {
             0u);
 }
 
+TEST(ConfigOverrides, InvalidUtf8IsRejected) {
+  // Found by fuzz_case_reader: a bare string with invalid UTF-8 made case.toml unreadable.
+  const auto errors = errors_with({"particles.injection.label=a\xff\xfe"});
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].to_string(), "--set: error: the argument is not valid UTF-8 text");
+  EXPECT_EQ(errors_with({"fluid.coupling=\xc0\xaf"})[0].message,  // overlong '/'
+            "the argument is not valid UTF-8 text");
+  const Schema schema = testing::make_test_schema();
+  EXPECT_EQ(read_with(schema, {"fluid.note=caf\xc3\xa9"}).get_string("fluid.note"), "caf\xc3\xa9");
+}
+
 TEST(ConfigOverrides, FileErrorsComeBeforeOverrideErrors) {
   const auto errors = errors_with({"time.steps=0"},
                                   "[fluid]\nviscosity = -1.0\n[time]\nsteps = 1\n"

@@ -13,6 +13,7 @@ inline Schema make_test_schema() {
   fluid.enumeration("coupling", {"simple", "piso"}).default_value("piso").doc("Coupling.");
   fluid.integer("outer_iterations").min(1).max(100).default_value(3).doc("Outer iterations.");
   fluid.boolean("verbose").default_value(false).doc("Log residuals.");
+  fluid.string("note").default_value("").doc("Free text.");
   fluid.real("relaxation", "").greater_than(0.0).max(1.0).default_value(0.7).doc("Relaxation.");
   auto time = schema.section("time", "Time stepping.");
   time.real("end_time", "s").positive().optional().doc("Stop time.");
