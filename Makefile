@@ -17,21 +17,24 @@ build: deps
 
 demo: build
 	$(FRAZIL) run $(DEMO_CASE)
+	@echo "results: results/filter2d/ (figures in results/filter2d/figures/, open fields.pvd in ParaView)"
 
+# Tests run in parallel processes; one OpenMP thread each avoids oversubscribing the cores.
 test: build
-	ctest --preset release -j $(JOBS)
+	OMP_NUM_THREADS=1 ctest --preset release -j $(JOBS)
 
 test-unit: build
-	ctest --preset release -j $(JOBS) -L unit
+	OMP_NUM_THREADS=1 ctest --preset release -j $(JOBS) -L unit
 
 sanitize: deps
 	@cmake --preset sanitize >/dev/null
 	@cmake --build --preset sanitize -j $(JOBS)
-	ctest --preset sanitize -j $(JOBS) -L unit
+	OMP_NUM_THREADS=1 ctest --preset sanitize -j $(JOBS) -L unit
 
 fuzz: deps
 	@cmake --preset fuzz >/dev/null
 	@cmake --build --preset fuzz -j $(JOBS) --target fuzz_case_reader
+	@mkdir -p build/fuzz/corpus
 	build/fuzz/tests/fuzz/fuzz_case_reader -max_total_time=$${FUZZ_SECONDS:-60} \
 	  -artifact_prefix=build/fuzz/ build/fuzz/corpus tests/fuzz/corpus
 

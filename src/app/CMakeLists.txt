@@ -11,6 +11,8 @@ add_library(frazil_app_lib
   run_settings.cpp
   runner_registry.cpp
   runners.cpp
+  runners/filter.cpp
+  runners/snapshot_output.cpp
   cli.cpp
   commands/common.cpp
   commands/run_command.cpp

@@ -28,6 +28,11 @@ void declare_case(config::Schema& schema);
 void declare_time(config::Schema& schema);
 void declare_output(config::Schema& schema);
 void declare_physics(config::Schema& schema);
+void declare_mesh(config::Schema& schema);
+void declare_fluid(config::Schema& schema);
+void declare_particles(config::Schema& schema);
+void declare_injection(config::Schema& schema);
+void declare_coupling(config::Schema& schema);
 }  // namespace schema
 
 config::Schema build_case_schema() {
@@ -38,6 +43,11 @@ config::Schema build_case_schema() {
            &schema::declare_time,
            &schema::declare_output,
            &schema::declare_physics,
+           &schema::declare_mesh,
+           &schema::declare_fluid,
+           &schema::declare_particles,
+           &schema::declare_injection,
+           &schema::declare_coupling,
        }) {
     declare(result);
   }

@@ -7,13 +7,16 @@
 //   ...
 //   runners.add("filter", "2D filter clogging (Marechal et al. 2014)", &run_filter);
 //
-// No runner is registered yet: the physics modules come first.
 #include "app/runner_registry.hpp"
 
 namespace frazil::app {
 
+void run_filter(RunContext& context);
+
 RunnerRegistry default_runners() {
   RunnerRegistry runners;
+  runners.add("filter", "2D filter clogging by ice particles (Marechal et al. 2014, §4)",
+              &run_filter);
   return runners;
 }
 

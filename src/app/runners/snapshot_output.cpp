@@ -1,0 +1,104 @@
+#include "app/runners/snapshot_output.hpp"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "io/vtk_polydata.hpp"
+#include "io/vtk_unstructured.hpp"
+#include "render/figure_data.hpp"
+
+namespace frazil::app {
+
+namespace fs = std::filesystem;
+
+SnapshotOutput::SnapshotOutput(const fs::path& results)
+    : results_(results),
+      fields_(results / "fields.pvd"),
+      particles_(results / "particles.pvd"),
+      contacts_(results / "contacts.pvd") {
+  for (const char* dir : {"fields", "particles", "contacts", "figures/data"})
+    fs::create_directories(results / dir);
+}
+
+void SnapshotOutput::write_vtk(const coupling::FilterSnapshot& s) {
+  const std::string stem = fmt::format("{:05d}", count_++);
+
+  std::vector<Vec3> velocity(static_cast<std::size_t>(s.velocity->size()));
+  for (Index c = 0; c < s.velocity->size(); ++c) velocity[c] = s.velocity->at(c);
+  io::FieldSet cells;
+  cells.vectors.push_back({"velocity", velocity});
+  cells.scalars.push_back({"pressure", s.pressure});
+  cells.scalars.push_back({"solid_fraction", s.solid_fraction});
+  cells.scalars.push_back({"viscosity", s.viscosity});
+  const fs::path field_file = fs::path("fields") / ("fields_" + stem + ".vtu");
+  io::write_vtu(results_ / field_file, *s.mesh, cells);
+  fields_.add(s.time, field_file);
+
+  std::vector<std::int32_t> state(s.particle_state.size());
+  for (std::size_t p = 0; p < state.size(); ++p)
+    state[p] = static_cast<std::int32_t>(s.particle_state[p]);
+  std::vector<Real> force_magnitude(s.particle_contact_force.size());
+  for (std::size_t p = 0; p < force_magnitude.size(); ++p)
+    force_magnitude[p] = s.particle_contact_force[p].norm();
+  io::FieldSet points;
+  points.scalars.push_back({"radius", s.particle_radius});
+  points.vectors.push_back({"velocity", s.particle_velocity});
+  // The coupling may not report per-particle contact forces; write the array only when it does.
+  if (force_magnitude.size() == s.particle_radius.size())
+    points.scalars.push_back({"contact_force", force_magnitude});
+  points.ints.push_back({"state", state});
+  const fs::path particle_file = fs::path("particles") / ("particles_" + stem + ".vtp");
+  io::write_vtp_points(results_ / particle_file, s.particle_position, points);
+  particles_.add(s.time, particle_file);
+
+  const auto& net = *s.contacts;
+  std::vector<Vec3> ends;
+  std::vector<Index> endpoints;
+  for (Index c = 0; c < net.size(); ++c) {
+    ends.push_back(net.point_a[c]);
+    ends.push_back(net.point_b[c]);
+    endpoints.push_back(2 * c);
+    endpoints.push_back(2 * c + 1);
+  }
+  io::FieldSet lines;
+  lines.scalars.push_back({"force", net.force});
+  const fs::path contact_file = fs::path("contacts") / ("contacts_" + stem + ".vtp");
+  io::write_vtp_lines(results_ / contact_file, ends, endpoints, lines);
+  contacts_.add(s.time, contact_file);
+}
+
+void SnapshotOutput::write_figure_data(const coupling::FilterSnapshot& s) {
+  render::Snapshot out;
+  out.time = s.time;
+  const mesh::Mesh& m = *s.mesh;
+  std::vector<std::array<double, 2>> corners;
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    corners.clear();
+    for (Index p : m.cell_points(c)) corners.push_back({m.points()[p].x(), m.points()[p].y()});
+    out.mesh.add_polygon(corners);
+  }
+  render::CellField alpha{"solid_fraction", "-", {}};
+  render::CellField speed{"velocity_magnitude", "m/s", {}};
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    alpha.values.push_back(s.solid_fraction[c]);
+    speed.values.push_back(s.velocity->at(c).norm());
+  }
+  out.fields = {alpha, speed};
+  for (std::size_t p = 0; p < s.particle_radius.size(); ++p) {
+    out.particles.centre.push_back({s.particle_position[p].x(), s.particle_position[p].y()});
+    out.particles.radius.push_back(s.particle_radius[p]);
+  }
+  const auto& net = *s.contacts;
+  for (Index c = 0; c < net.size(); ++c) {
+    out.contacts.a.push_back({net.point_a[c].x(), net.point_a[c].y()});
+    out.contacts.b.push_back({net.point_b[c].x(), net.point_b[c].y()});
+    out.contacts.force.push_back(net.force[c]);
+  }
+  out.force_unit = "N/m";  // 2D: per unit depth
+  render::write_snapshot(results_ / "figures" / "data" / render::snapshot_file_name(s.time), out);
+}
+
+}  // namespace frazil::app

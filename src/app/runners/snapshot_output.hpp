@@ -1,0 +1,28 @@
+#pragma once
+// Writes what a snapshot of the coupled filter run shows: the VTK files ParaView opens
+// (fields/*.vtu, particles/*.vtp, contacts/*.vtp and their .pvd collections) and the figure
+// data that render/ draws the quick-look figures from (figures/data/snapshot_*.txt).
+// Coupling sits below io and render, so it hands plain arrays; this is the join.
+
+#include <filesystem>
+
+#include "coupling/filter_case.hpp"
+#include "io/pvd_collection.hpp"
+
+namespace frazil::app {
+
+class SnapshotOutput {
+ public:
+  explicit SnapshotOutput(const std::filesystem::path& results);
+  // VTK files of the fields, particles and contact network at this snapshot.
+  void write_vtk(const coupling::FilterSnapshot& snapshot);
+  // Figure data (polygons, solid fraction, velocity magnitude, particles, contacts).
+  void write_figure_data(const coupling::FilterSnapshot& snapshot);
+
+ private:
+  std::filesystem::path results_;
+  io::PvdCollection fields_, particles_, contacts_;
+  int count_ = 0;
+};
+
+}  // namespace frazil::app
