@@ -18,6 +18,8 @@ add_library(frazil_app_lib
   commands/run_command.cpp
   commands/check_command.cpp
   commands/schema_command.cpp
+  commands/mesh_command.cpp
+  commands/plot_command.cpp
 )
 target_link_libraries(frazil_app_lib PUBLIC frazil_case_schema frazil_core CLI11::CLI11
                                       PRIVATE frazil_options)

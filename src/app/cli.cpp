@@ -31,6 +31,8 @@ int run_cli(int argc, const char* const* argv, const RunnerRegistry& runners, st
     add_run_command(app, context);
     add_check_command(app, context);
     add_schema_command(app, context);
+    add_mesh_command(app, context);
+    add_plot_command(app, context);
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {

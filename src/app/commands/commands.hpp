@@ -24,6 +24,12 @@ void add_check_command(CLI::App& app, const CommandContext& context);
 // frazil schema [--markdown]
 void add_schema_command(CLI::App& app, const CommandContext& context);
 
+// frazil mesh CASE.toml|MESH.msh [--vtk OUT.vtu]
+void add_mesh_command(CLI::App& app, const CommandContext& context);
+
+// frazil plot RESULTS_DIR [--format png|svg|pdf] [--width PX] [--dpi DPI]
+void add_plot_command(CLI::App& app, const CommandContext& context);
+
 // The runner registered for the case's kind; an InputError at case.kind listing the valid kinds
 // if there is none. Shared by run and check.
 const RunnerEntry& find_runner(const config::ResolvedConfig& config, const RunnerRegistry& runners);
