@@ -2,7 +2,7 @@ frazil_add_test(NAME test_app_cases LABEL unit
   SOURCES test_malformed_cases.cpp test_case_schema.cpp test_case_format_doc.cpp
   LIBS frazil_app_lib)
 frazil_add_test(NAME test_app_cli LABEL unit
-  SOURCES test_cli_exit_codes.cpp test_run_command.cpp
+  SOURCES test_cli_exit_codes.cpp test_run_command.cpp test_mesh_plot_commands.cpp
   LIBS frazil_app_lib)
 # The CLI tests also run the built executable, as a user would.
 add_dependencies(test_app_cli frazil)

@@ -1,0 +1,69 @@
+// `frazil mesh` and `frazil plot` through the same entry point as the executable.
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "app/cli.hpp"
+#include "app/runner_registry.hpp"
+
+namespace frazil::app {
+namespace {
+
+struct CliResult {
+  int code;
+  std::string out, err;
+};
+
+CliResult run(std::vector<std::string> args) {
+  args.insert(args.begin(), "frazil");
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int code = run_cli(static_cast<int>(argv.size()), argv.data(), RunnerRegistry{}, out, err);
+  return {code, out.str(), err.str()};
+}
+
+const std::string kSource = FRAZIL_SOURCE_DIR;
+
+TEST(MeshCommand, DescribesTheFilterCaseChannel) {
+  // cases/filter2d/case.toml: nx = 100, ny = 25, 10 cm x 2.5 cm, filter at mid-length.
+  const CliResult r = run({"mesh", kSource + "/cases/filter2d/case.toml"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("cells: 2500 (quad 2500)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("filter: role filter, 25 faces, length 0.025"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("total area: 0.0025"), std::string::npos) << r.out;
+}
+
+TEST(MeshCommand, ReadsAGmshFileAndWritesVtk) {
+  const auto vtu = std::filesystem::temp_directory_path() / "frazil_mesh_command_test.vtu";
+  std::filesystem::remove(vtu);
+  const CliResult r = run({"mesh", kSource + "/tests/data/msh/channel_v41.msh", "--vtk", vtu});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("dimension: 2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("filter: role filter"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(vtu));
+  std::filesystem::remove(vtu);
+}
+
+TEST(MeshCommand, MissingFileIsAnInputError) {
+  const CliResult r = run({"mesh", "/nonexistent/mesh.msh"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/mesh.msh"), std::string::npos) << r.err;
+}
+
+TEST(PlotCommand, MissingResultsFolderIsAnInputError) {
+  const CliResult r = run({"plot", "/nonexistent/results"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/results"), std::string::npos) << r.err;
+}
+
+TEST(PlotCommand, RejectsAnUnknownFormat) {
+  const CliResult r = run({"plot", "/tmp", "--format", "gif"});
+  EXPECT_EQ(r.code, 2);
+}
+
+}  // namespace
+}  // namespace frazil::app
