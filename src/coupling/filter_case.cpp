@@ -172,7 +172,10 @@ FilterCaseResult run_filter_case(const FilterCaseParams& params,
     s.particle_velocity = st.velocity();
     s.particle_radius = st.radius();
     s.particle_state = st.state();
-    s.particle_contact_force = std::span<const Vec3>();
+    // Net contact force per particle from the last projection; in store order unless particles
+    // were removed since (escape), in which case it is left out.
+    if (parts.contact_force().size() == st.radius().size())
+      s.particle_contact_force = parts.contact_force();
     s.particle_in_deposit = m.deposit.in_deposit;
     s.contacts = &parts.contact_network();
     cb.on_snapshot(s);
