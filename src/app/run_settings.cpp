@@ -26,6 +26,8 @@ RunSettings read_run_settings(const config::ResolvedConfig& config) {
   s.output.figures = config.get_bool("output.figures");
   s.output.figure_format = config.get_string("output.figure_format");
   s.output.figure_times = config.get_real_array("output.figure_times");
+  s.output.figure_width_px = static_cast<int>(config.get_int("output.figure_width_px"));
+  s.output.figure_dpi = config.get_real("output.figure_dpi");
 
   s.physics.gravity = config.get_vec3("physics.gravity");
   return s;

@@ -35,6 +35,8 @@ struct OutputSettings {
   bool figures = true;
   std::string figure_format = "png";  // png, svg or pdf
   std::vector<Real> figure_times;     // s, increasing
+  int figure_width_px = 1200;         // pixels
+  Real figure_dpi = 150.0;            // dots per inch
 };
 
 struct PhysicsSettings {

@@ -133,6 +133,8 @@ void run_filter(RunContext& context) {
   if (run.output.figures) {
     render::RunFigureOptions figures;
     figures.figure.format = render::image_format_from_name(run.output.figure_format);
+    figures.figure.width_px = run.output.figure_width_px;
+    figures.figure.dpi = run.output.figure_dpi;
     figures.case_name = run.case_info.name;
     figures.flow_rate_unit = "m²/s";  // 2D: per unit depth
     const auto files = render::redraw_figures(context.results, figures);

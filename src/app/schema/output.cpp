@@ -22,6 +22,16 @@ void declare_output(config::Schema& schema) {
   section.enumeration("figure_format", {"png", "svg", "pdf"})
       .default_value("png")
       .doc("File format of the figures.");
+  section.integer("figure_width_px", "px")
+      .min(200)
+      .max(10000)
+      .default_value(1200)
+      .doc("Width of each figure in pixels (PNG), or of the page at `figure_dpi` (SVG, PDF).");
+  section.real("figure_dpi", "1/inch")
+      .min(30.0)
+      .max(1200.0)
+      .default_value(150.0)
+      .doc("Resolution of the figures: text and lines scale with it.");
   section.real_array("figure_times", "s")
       .non_negative()
       .increasing()

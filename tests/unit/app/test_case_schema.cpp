@@ -41,6 +41,8 @@ TEST(CaseSchema, FullCaseReadsEveryKey) {
   EXPECT_FALSE(s.output.vtk);
   EXPECT_EQ(s.output.figure_format, "svg");
   EXPECT_EQ(s.output.figure_times, (std::vector<double>{0.1, 0.25, 0.5}));
+  EXPECT_EQ(s.output.figure_width_px, 800);
+  EXPECT_EQ(s.output.figure_dpi, 100.0);
   for (const config::ResolvedEntry* entry : cfg.entries()) {
     EXPECT_EQ(entry->origin, config::Origin::file) << entry->spec->full_name();
   }
