@@ -6,6 +6,11 @@
 file(GLOB FRAZIL_SCHEMA_SECTIONS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/schema/*.cpp)
 add_library(frazil_case_schema case_schema.cpp ${FRAZIL_SCHEMA_SECTIONS})
 target_link_libraries(frazil_case_schema PUBLIC frazil_core PRIVATE frazil_options)
+# GCC 12 under -fsanitize=address reports a false -Wmaybe-uninitialized inside the std::variant
+# temporaries that carry the declared default values (libstdc++ variant move; known GCC issue).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(frazil_case_schema PRIVATE -Wno-maybe-uninitialized)
+endif()
 
 add_library(frazil_app_lib
   run_settings.cpp

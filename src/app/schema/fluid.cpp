@@ -1,0 +1,33 @@
+// [fluid]: the carrier liquid (jet fuel) and its solver settings.
+// Defaults are the paper's set-up (Marechal et al. 2014 §4, references.md §14);
+// read into coupling::FilterCaseParams by src/app/runners/filter.cpp.
+#include "core/config_schema.hpp"
+
+namespace frazil::app::schema {
+
+void declare_fluid(config::Schema& schema) {
+  auto s = schema.section("fluid", "Carrier liquid (jet fuel) and its solver settings.");
+  s.real("inlet_velocity", "m/s").positive().default_value(0.1).doc("Uniform inlet velocity.");
+  s.real("density", "kg/m^3").positive().default_value(850.0).doc("Fuel density.");
+  s.real("viscosity", "Pa s").positive().default_value(1e-3).doc("Fuel dynamic viscosity.");
+  s.integer("max_outer_iterations")
+      .positive()
+      .default_value(20)
+      .doc("Transient SIMPLE outer iterations per time step, at most.");
+  s.real("outer_tolerance", "-")
+      .positive()
+      .default_value(1e-5)
+      .doc("Outer iterations stop when every normalised residual is below this.");
+  s.real("relax_velocity", "-")
+      .greater_than(0.0)
+      .max(1.0)
+      .default_value(0.8)
+      .doc("Implicit under-relaxation of the momentum equation.");
+  s.real("relax_pressure", "-")
+      .greater_than(0.0)
+      .max(1.0)
+      .default_value(0.3)
+      .doc("Under-relaxation of the pressure correction.");
+}
+
+}  // namespace frazil::app::schema

@@ -1,0 +1,31 @@
+// [injection]: ice particles released at the inlet.
+// Defaults are the paper's set-up (Marechal et al. 2014 §4, references.md §14);
+// read into coupling::FilterCaseParams by src/app/runners/filter.cpp.
+#include "core/config_schema.hpp"
+
+namespace frazil::app::schema {
+
+void declare_injection(config::Schema& schema) {
+  auto s = schema.section("injection", "Ice particles released at the inlet.");
+  s.real("concentration_ppm", "ppm")
+      .positive()
+      .max(1e5)
+      .default_value(10000.0)
+      .doc("Ice volume (1 - porosity) V_p per volume of fuel fed (the paper's 10 000 ppm).");
+  s.real("ice_density", "kg/m^3").positive().default_value(917.0).doc("Density of ice.");
+  s.real("porosity", "-")
+      .min(0.0)
+      .less_than(1.0)
+      .default_value(0.5)
+      .doc("Intra-particle porosity, filled with fuel (paper: 0.1-0.5).");
+  s.real("r_min", "m").positive().default_value(150e-6).doc("Smallest particle radius.");
+  s.real("r_max", "m").positive().default_value(250e-6).doc("Largest particle radius.");
+  s.integer("seed").non_negative().default_value(20140401).doc(
+      "Seed of the random positions and radii: the same seed gives the same run, bit for bit.");
+  s.real("stop_time", "s")
+      .positive()
+      .optional()
+      .doc("No injection after this time; default: inject for the whole run.");
+}
+
+}  // namespace frazil::app::schema
