@@ -29,7 +29,8 @@ test-unit: build
 sanitize: deps
 	@cmake --preset sanitize >/dev/null
 	@cmake --build --preset sanitize -j $(JOBS)
-	OMP_NUM_THREADS=1 ctest --preset sanitize -j $(JOBS) -L unit
+	OMP_NUM_THREADS=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
+	  ctest --preset sanitize -j $(JOBS) -L unit
 
 fuzz: deps
 	@cmake --preset fuzz >/dev/null
