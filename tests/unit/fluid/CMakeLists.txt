@@ -1,3 +1,7 @@
 frazil_add_test(NAME test_fluid_operators LABEL unit
   SOURCES test_gradient.cpp test_solver_basics.cpp
   LIBS frazil_fluid)
+frazil_add_test(NAME test_fluid_pump_curve_inlet LABEL unit SOURCES test_pump_curve_inlet.cpp LIBS frazil_fluid)
+frazil_add_test(NAME test_fluid_mls_reconstruction LABEL unit
+  SOURCES test_mls_face_reconstruction.cpp
+  LIBS frazil_fluid)

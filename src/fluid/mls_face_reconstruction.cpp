@@ -1,0 +1,238 @@
+#include "fluid/mls_face_reconstruction.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "core/error.hpp"
+#include "mls/polynomial_basis.hpp"
+#include "mls/stencil.hpp"
+
+namespace frazil::fluid {
+namespace {
+
+// prod_k r_k^a_k for the multi-index of component c.
+Real monomial(int dim, int c, const Vec3& r) {
+  const auto& a = mls::multi_index(dim, c);
+  Real v = 1.0;
+  for (int k = 0; k < dim; ++k) {
+    for (int e = 0; e < a[k]; ++e) v *= r[k];
+  }
+  return v;
+}
+
+Real factorial_of(int dim, int c) {
+  const auto& a = mls::multi_index(dim, c);
+  Real f = 1.0;
+  for (int k = 0; k < dim; ++k) {
+    for (int e = 2; e <= a[k]; ++e) f *= e;
+  }
+  return f;
+}
+
+// Adds w * (x - xc)^a for all components into out (stride m).
+void add_monomials(int dim, int m, const Vec3& r, Real w, Real* out) {
+  for (int c = 0; c < m; ++c) out[c] += w * monomial(dim, c, r);
+}
+
+}  // namespace
+
+std::vector<Real> cell_central_moments(const mesh::Mesh& mesh, int degree) {
+  const int dim = mesh.dim();
+  const int m = mls::basis_size(dim, degree);
+  const Index nc = mesh.n_cells();
+  std::vector<Real> out(static_cast<std::size_t>(nc) * m, 0.0);
+  // Dunavant degree 5 (7 points) on triangles.
+  static const Real a1 = 0.059715871789770, b1 = 0.470142064105115;
+  static const Real a2 = 0.797426985353087, b2 = 0.101286507323456;
+  static const Real w0 = 0.225, w1 = 0.132394152788506, w2 = 0.125939180544827;
+  static const Real tri[7][4] = {{1.0 / 3, 1.0 / 3, 1.0 / 3, w0},
+                                 {a1, b1, b1, w1},
+                                 {b1, a1, b1, w1},
+                                 {b1, b1, a1, w1},
+                                 {a2, b2, b2, w2},
+                                 {b2, a2, b2, w2},
+                                 {b2, b2, a2, w2}};
+  // Keast degree 3 (5 points) on tetrahedra: exact for the cubic moments.
+  static const Real tet[5][5] = {{0.25, 0.25, 0.25, 0.25, -0.8},
+                                 {0.5, 1.0 / 6, 1.0 / 6, 1.0 / 6, 0.45},
+                                 {1.0 / 6, 0.5, 1.0 / 6, 1.0 / 6, 0.45},
+                                 {1.0 / 6, 1.0 / 6, 0.5, 1.0 / 6, 0.45},
+                                 {1.0 / 6, 1.0 / 6, 1.0 / 6, 0.5, 0.45}};
+  const auto& pts = mesh.points();
+  for (Index c = 0; c < nc; ++c) {
+    const Vec3& xc = mesh.cell_centroid(c);
+    Real* mc = out.data() + static_cast<std::size_t>(c) * m;
+    Real vol = 0.0;
+    for (const Index f : mesh.cell_faces(c)) {
+      const auto fp = mesh.face_points(f);
+      if (dim == 2) {
+        const Vec3& p1 = pts[fp[0]];
+        const Vec3& p2 = pts[fp[1]];
+        const Real area = 0.5 * std::abs((p1 - xc).cross(p2 - xc).z());
+        vol += area;
+        for (const auto& q : tri) {
+          const Vec3 x = q[0] * xc + q[1] * p1 + q[2] * p2;
+          add_monomials(dim, m, x - xc, area * q[3], mc);
+        }
+      } else {
+        const Vec3& xf = mesh.face_centroid(f);
+        for (std::size_t k = 0; k < fp.size(); ++k) {
+          const Vec3& p1 = pts[fp[k]];
+          const Vec3& p2 = pts[fp[(k + 1) % fp.size()]];
+          const Real v = std::abs((xf - xc).dot((p1 - xc).cross(p2 - xc))) / 6.0;
+          vol += v;
+          for (const auto& q : tet) {
+            const Vec3 x = q[0] * xc + q[1] * xf + q[2] * p1 + q[3] * p2;
+            add_monomials(dim, m, x - xc, v * q[4], mc);
+          }
+        }
+      }
+    }
+    for (int k = 0; k < m; ++k) mc[k] /= vol;
+    mc[0] = 1.0;
+    for (int k = 1; k <= dim && k < m; ++k) mc[k] = 0.0;  // x_c is the centroid
+  }
+  return out;
+}
+
+MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
+                                             const MlsReconstructionOptions& options,
+                                             const std::vector<unsigned char>& dirichlet)
+    : options_(options), n_cells_(mesh.n_cells()), dim_(mesh.dim()) {
+  if (options.degree < 1 || options.degree > 3) {
+    throw InputError("fluid MLS reconstruction: degree " + std::to_string(options.degree) +
+                     " is outside 1..3");
+  }
+  if (static_cast<Index>(dirichlet.size()) != mesh.n_boundary_faces()) {
+    throw InputError("fluid MLS reconstruction: Dirichlet mask has " +
+                     std::to_string(dirichlet.size()) + " entries for " +
+                     std::to_string(mesh.n_boundary_faces()) + " boundary faces");
+  }
+  const int p = options.degree;
+  const Index ni = mesh.n_internal_faces();
+  quad_ = mesh::face_quadrature(mesh, p);
+  for (Index f = ni; f < mesh.n_faces(); ++f) {
+    if (dirichlet[static_cast<std::size_t>(f - ni)] == 0) continue;
+    for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
+      extra_gauss_.push_back(q);
+      extra_face_.push_back(f);
+      extra_points_.push_back(quad_.points[q]);
+    }
+  }
+
+  // Cells within two face layers of the boundary get the enlarged (one-sided) stencil.
+  std::vector<std::uint8_t> near(static_cast<std::size_t>(n_cells_), 0);
+  for (Index f = ni; f < mesh.n_faces(); ++f) near[mesh.owner(f)] = 1;
+  for (int layer = 0; layer < 1; ++layer) {
+    std::vector<std::uint8_t> next = near;
+    for (Index c = 0; c < n_cells_; ++c) {
+      if (!near[c]) continue;
+      for (const Index nb : mesh.cell_cells(c)) next[nb] = 1;
+    }
+    near.swap(next);
+  }
+
+  std::vector<Vec3> centroids(static_cast<std::size_t>(n_cells_));
+  for (Index c = 0; c < n_cells_; ++c) centroids[c] = mesh.cell_centroid(c);
+  const mls::StencilBuilder builder(dim_, centroids, extra_points_);
+  mls::StencilOptions so;
+  so.dim = dim_;
+  so.degree = p;
+
+  // Node moments: cells by quadrature, extra points are point values (1, 0, ...).
+  const int m = mls::basis_size(dim_, p);
+  moments_ = cell_central_moments(mesh, p);
+  std::vector<Real> node_moments;
+  if (options.averaged_basis) {
+    node_moments = moments_;
+    node_moments.resize(static_cast<std::size_t>(builder.n_total()) * m, 0.0);
+    for (Index e = 0; e < n_extra(); ++e) {
+      node_moments[static_cast<std::size_t>(n_cells_ + e) * m] = 1.0;
+    }
+  }
+
+  mls::OperatorOptions oo;
+  oo.shape.dim = dim_;
+  oo.shape.degree = p;
+  oo.shape.kernel = options.kernel;
+  oo.shape.mode =
+      options.full_derivatives ? mls::DerivativeMode::full : mls::DerivativeMode::diffuse;
+  oo.shape.max_derivative = p;
+  const mls::Stencils cell_st = builder.build(centroids, so, near);
+  std::vector<Index> self(static_cast<std::size_t>(n_cells_));
+  std::iota(self.begin(), self.end(), 0);
+  cell_op_ = mls::build_operator(builder, cell_st, centroids, centroids, self, oo, node_moments);
+
+  // Gradients at Gauss points: stencil and kernel centred at x_G.
+  const Index ng = n_gauss();
+  std::vector<std::uint8_t> gnear(static_cast<std::size_t>(ng), 0);
+  for (Index f = 0; f < mesh.n_faces(); ++f) {
+    const bool nb = near[mesh.owner(f)] || (f < ni && near[mesh.neighbour(f)]);
+    for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) gnear[q] = nb ? 1 : 0;
+  }
+  const mls::Stencils gauss_st = builder.build(quad_.points, so, gnear);
+  std::vector<Index> gself(static_cast<std::size_t>(ng));
+  std::iota(gself.begin(), gself.end(), 0);
+  oo.shape.max_derivative = 1;
+  gauss_op_ =
+      mls::build_operator(builder, gauss_st, quad_.points, quad_.points, gself, oo, node_moments);
+
+  // Side rows.
+  std::vector<Real> dense(static_cast<std::size_t>(n_columns()), 0.0);
+  std::vector<Index> touched;
+  for (Index f = 0; f < mesh.n_faces(); ++f) {
+    for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
+      append_side_row(mesh, mesh.owner(f), quad_.points[q], left_, dense, touched);
+      if (f < ni) {
+        append_side_row(mesh, mesh.neighbour(f), quad_.points[q], right_, dense, touched);
+      } else {
+        right_.offset.push_back(static_cast<Index>(right_.column.size()));
+      }
+    }
+  }
+}
+
+void MlsFaceReconstruction::append_side_row(const mesh::Mesh& mesh, Index cell, const Vec3& x,
+                                            Rows& rows, std::vector<Real>& dense,
+                                            std::vector<Index>& touched) const {
+  const int p = options_.degree;
+  const int m = mls::basis_size(dim_, p);
+  const Vec3 r = x - mesh.cell_centroid(cell);
+  const Real* mu = moments_.data() + static_cast<std::size_t>(cell) * m;
+  std::array<Real, mls::kMaxBasisSize> taylor{};
+  for (int c = 1; c < m; ++c) taylor[c] = (monomial(dim_, c, r) - mu[c]) / factorial_of(dim_, c);
+  touched.clear();
+  auto add = [&](Index col, Real v) {
+    if (std::find(touched.begin(), touched.end(), col) == touched.end()) touched.push_back(col);
+    dense[col] += v;
+  };
+  add(cell, 1.0);
+  const auto off = cell_op_.offsets();
+  for (Index nz = off[cell]; nz < off[cell + 1]; ++nz) {
+    Real v = 0.0;
+    for (int c = 1; c < m; ++c) v += cell_op_.coefficient(nz, c) * taylor[c];
+    add(cell_op_.column(nz), v);
+  }
+  std::sort(touched.begin(), touched.end());
+  for (const Index col : touched) {
+    rows.column.push_back(col);
+    rows.coeff.push_back(dense[col]);
+    dense[col] = 0.0;
+  }
+  rows.offset.push_back(static_cast<Index>(rows.column.size()));
+}
+
+Vec3 MlsFaceReconstruction::gradient(Index q, std::span<const Real> field) const {
+  Vec3 g = Vec3::Zero();
+  const auto off = gauss_op_.offsets();
+  for (Index nz = off[q]; nz < off[q + 1]; ++nz) {
+    const Real v = field[gauss_op_.column(nz)];
+    for (int k = 0; k < dim_; ++k) g[k] += gauss_op_.coefficient(nz, 1 + k) * v;
+  }
+  return g;
+}
+
+}  // namespace frazil::fluid

@@ -1,0 +1,106 @@
+#pragma once
+// MLS reconstruction of a cell field at the face Gauss points, degree p = 1..3 (method.md
+// §1.7, §1.8, §1.10), precomputed once per mesh as sparse rows.
+//
+// Values (§1.7, conservative Taylor polynomial about the centroid x_C of the side cell C):
+//   u_C(x_G) = u_C + sum_{1<=|a|<=p} (D^a u)_C / a! [ (x_G - x_C)^a - <(x - x_C)^a>_C ]
+//   (D^a u)_C = sum_{j in S_C} D^a N_j(x_C) u_j                 (MLS derivatives at x_C)
+// so the mean of the polynomial over C is the cell value u_C. The derivatives use the
+// "averaged basis" (p_j replaced by the cell average <p>_j, §1.7) by default, which makes the
+// reconstruction k-exact: cell averages of any polynomial of degree <= p give back that
+// polynomial at every Gauss point.
+// Gradients at Gauss points (§1.10, option A): direct MLS gradient with the kernel centred at
+// x_G and the k nearest centroids of x_G as stencil (continuous across the face).
+//
+// Boundaries (§1.6): the Gauss points of faces marked Dirichlet are extra stencil nodes carrying
+// the boundary value (point values); other boundaries use the one-sided interior stencil
+// (k x 1.5 for cells within two layers of the boundary). A field is laid out as
+// [cell values (n_cells) ..., values at the Dirichlet Gauss points (n_extra)].
+//
+// Rows are stored per global Gauss point q of mesh::face_quadrature(mesh, p): left = from the
+// owner, right = from the neighbour (empty on boundary faces).
+//
+// Usage:
+//   MlsFaceReconstruction rec(mesh, {.degree = 2}, dirichlet_mask);
+//   std::vector<Real> field(rec.n_columns());      // cells, then rec.extra_point(e) values
+//   for q in rec.quadrature().offset[f] .. offset[f+1]:
+//     Real uL = rec.value_left(q, field), uR = rec.value_right(q, field);
+//     Vec3 g = rec.gradient(q, field);
+
+#include <span>
+#include <vector>
+
+#include "core/types.hpp"
+#include "mesh/mesh.hpp"
+#include "mls/kernel.hpp"
+#include "mls/mls_operator.hpp"
+#include "mls/mls_stats.hpp"
+
+namespace frazil::fluid {
+
+struct MlsReconstructionOptions {
+  int degree = 2;                // p = 1..3
+  mls::KernelParams kernel{};    // exponential, k_m = 2, kappa = 3 (method.md §1.3)
+  bool averaged_basis = true;    // k-exact form of §1.7 (false: point values at centroids)
+  bool full_derivatives = true;  // full (true) or diffuse MLS derivatives (§1.4)
+};
+
+// Central moments <(x - x_c)^a>_c of every cell for |a| <= degree, ordered like the MLS basis
+// (mls/polynomial_basis.hpp), stride basis_size(dim, degree). 2D: centroid fan into triangles,
+// 7-point degree-5 rule; 3D: face fans into tetrahedra with the cell centroid, degree-3 rule.
+std::vector<Real> cell_central_moments(const mesh::Mesh& mesh, int degree);
+
+class MlsFaceReconstruction {
+ public:
+  // dirichlet[fb] != 0 (fb = f - n_internal) marks the boundary faces whose Gauss points carry
+  // boundary values. Throws InputError for a degree outside 1..3 or a mask of the wrong size.
+  MlsFaceReconstruction(const mesh::Mesh& mesh, const MlsReconstructionOptions& options,
+                        const std::vector<unsigned char>& dirichlet);
+
+  int degree() const { return options_.degree; }
+  const mesh::FaceQuadrature& quadrature() const { return quad_; }
+  Index n_gauss() const { return static_cast<Index>(quad_.points.size()); }
+  Index n_cells() const { return n_cells_; }
+  Index n_extra() const { return static_cast<Index>(extra_gauss_.size()); }
+  Index n_columns() const { return n_cells_ + n_extra(); }
+  // Extra node e: the Gauss point quadrature().points[extra_gauss(e)] of face extra_face(e).
+  Index extra_gauss(Index e) const { return extra_gauss_[e]; }
+  Index extra_face(Index e) const { return extra_face_[e]; }
+  const Vec3& extra_point(Index e) const { return extra_points_[e]; }
+
+  // field.size() == n_columns().
+  Real value_left(Index q, std::span<const Real> field) const { return dot(left_, q, field); }
+  Real value_right(Index q, std::span<const Real> field) const { return dot(right_, q, field); }
+  Vec3 gradient(Index q, std::span<const Real> field) const;
+
+  // Statistics of the two MLS batches (centroid derivatives, Gauss-point gradients).
+  const mls::MlsStats& cell_stats() const { return cell_op_.stats(); }
+  const mls::MlsStats& gauss_stats() const { return gauss_op_.stats(); }
+
+ private:
+  struct Rows {
+    std::vector<Index> offset{0};
+    std::vector<Index> column;
+    std::vector<Real> coeff;
+  };
+  static Real dot(const Rows& r, Index q, std::span<const Real> field) {
+    Real s = 0.0;
+    for (Index k = r.offset[q]; k < r.offset[q + 1]; ++k) s += r.coeff[k] * field[r.column[k]];
+    return s;
+  }
+  void append_side_row(const mesh::Mesh& mesh, Index cell, const Vec3& x, Rows& rows,
+                       std::vector<Real>& dense, std::vector<Index>& touched) const;
+
+  MlsReconstructionOptions options_;
+  Index n_cells_ = 0;
+  int dim_ = 2;
+  mesh::FaceQuadrature quad_;
+  std::vector<Index> extra_gauss_, extra_face_;
+  std::vector<Vec3> extra_points_;
+  std::vector<Real> moments_;  // cell_central_moments
+  mls::MlsOperator cell_op_;   // rows = cells: derivatives up to order p at the centroids
+  mls::MlsOperator gauss_op_;  // rows = Gauss points: value and gradient at x_G
+  Rows left_, right_;
+};
+
+}  // namespace frazil::fluid

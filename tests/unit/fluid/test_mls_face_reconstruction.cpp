@@ -1,0 +1,221 @@
+// MLS face reconstruction (src/fluid/mls_face_reconstruction.hpp, method.md §1.7, §1.10):
+// fed exact cell averages of a polynomial of degree <= p (and, on Dirichlet faces, its point
+// values at the boundary Gauss points), the owner- and neighbour-side values and the Gauss-point
+// gradients reproduce that polynomial exactly at every face Gauss point — 2D graded and jittered
+// quads, split and jittered triangles, 3D hexahedra and Kuhn tetrahedra, p = 1..3, with and
+// without Dirichlet boundary nodes. The cell averages come from quadratures written here
+// (independent of the module's moment computation). A polynomial of degree p + 1 is not
+// reproduced (the check is not vacuous).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "../mesh/mesh_test_helpers.hpp"
+#include "convergence_fit.hpp"
+#include "core/error.hpp"
+#include "fluid/mls_face_reconstruction.hpp"
+
+namespace frazil::fluid {
+namespace {
+
+// u = sum_{|a| <= deg} c_a x^a with fixed, unequal coefficients; gradient analytic.
+struct Poly {
+  int deg;
+  Real operator()(const Vec3& x) const { return eval(x, -1); }
+  // k = -1: value; k = 0..2: d/dx_k.
+  Real eval(const Vec3& x, int k) const {
+    Real s = 0.0;
+    int n = 0;
+    for (int t = 0; t <= deg; ++t) {
+      for (int a = t; a >= 0; --a) {
+        for (int b = t - a; b >= 0; --b) {
+          const int c = t - a - b;
+          const Real coef = 0.3 + 0.17 * n - 0.05 * n * n / (1.0 + n);
+          ++n;
+          const int e[3] = {a, b, c};
+          Real v = coef;
+          for (int d = 0; d < 3; ++d) {
+            int ed = e[d];
+            if (d == k) {
+              if (ed == 0) {
+                v = 0.0;
+                break;
+              }
+              v *= ed;
+              --ed;
+            }
+            v *= std::pow(x[d], ed);
+          }
+          s += v;
+        }
+      }
+    }
+    return s;
+  }
+};
+
+// Gauss-Legendre on [0, 1], 4 points (exact to degree 7).
+const Real kGl[4][2] = {{0.0694318442029737, 0.1739274225687269},
+                        {0.3300094782075719, 0.3260725774312731},
+                        {0.6699905217924281, 0.3260725774312731},
+                        {0.9305681557970263, 0.1739274225687269}};
+
+// 3D cell average: axis-aligned hexahedra by the tensor Gauss rule on the bounding box,
+// tetrahedra by the collapsed (Duffy) tensor rule.
+Real cell_average_3d(const mesh::Mesh& m, Index c, const Poly& f) {
+  const auto pts = m.cell_points(c);
+  const auto& X = m.points();
+  Real sum = 0.0, vol = 0.0;
+  if (pts.size() == 4) {
+    const Vec3 A = X[pts[0]], B = X[pts[1]], C = X[pts[2]], D = X[pts[3]];
+    for (const auto& ga : kGl) {
+      for (const auto& gb : kGl) {
+        for (const auto& gc : kGl) {
+          const Real a = ga[0], b = gb[0], cc = gc[0];
+          const Real x1 = a, x2 = (1 - a) * b, x3 = (1 - a) * (1 - b) * cc;
+          const Real w = ga[1] * gb[1] * gc[1] * (1 - a) * (1 - a) * (1 - b);
+          sum += w * f(A + x1 * (B - A) + x2 * (C - A) + x3 * (D - A));
+          vol += w;
+        }
+      }
+    }
+    return sum / vol;
+  }
+  Vec3 lo = X[pts[0]], hi = X[pts[0]];
+  for (const Index p : pts) {
+    lo = lo.cwiseMin(X[p]);
+    hi = hi.cwiseMax(X[p]);
+  }
+  for (const auto& ga : kGl) {
+    for (const auto& gb : kGl) {
+      for (const auto& gc : kGl) {
+        const Vec3 x(lo.x() + ga[0] * (hi.x() - lo.x()), lo.y() + gb[0] * (hi.y() - lo.y()),
+                     lo.z() + gc[0] * (hi.z() - lo.z()));
+        const Real w = ga[1] * gb[1] * gc[1];
+        sum += w * f(x);
+        vol += w;
+      }
+    }
+  }
+  return sum / vol;
+}
+
+std::vector<Real> field_of(const mesh::Mesh& m, const MlsFaceReconstruction& rec, const Poly& f) {
+  std::vector<Real> v(static_cast<std::size_t>(rec.n_columns()));
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    v[c] = m.dim() == 2 ? testing::cell_average(m, c, f) : cell_average_3d(m, c, f);
+  }
+  for (Index e = 0; e < rec.n_extra(); ++e) v[m.n_cells() + e] = f(rec.extra_point(e));
+  return v;
+}
+
+// Largest error of left/right values and gradients over all Gauss points, relative to
+// max(1, |exact|).
+struct MaxErr {
+  Real value = 0.0, grad = 0.0;
+};
+MaxErr reconstruction_error(const mesh::Mesh& m, const MlsFaceReconstruction& rec, const Poly& f) {
+  const std::vector<Real> v = field_of(m, rec, f);
+  const auto& qd = rec.quadrature();
+  MaxErr e;
+  for (Index fc = 0; fc < m.n_faces(); ++fc) {
+    for (Index q = qd.offset[fc]; q < qd.offset[fc + 1]; ++q) {
+      const Vec3& x = qd.points[q];
+      const Real u = f(x);
+      const Real sc = std::max(1.0, std::abs(u));
+      e.value = std::max(e.value, std::abs(rec.value_left(q, v) - u) / sc);
+      if (fc < m.n_internal_faces()) {
+        e.value = std::max(e.value, std::abs(rec.value_right(q, v) - u) / sc);
+      }
+      const Vec3 g = rec.gradient(q, v);
+      for (int k = 0; k < m.dim(); ++k) {
+        const Real gk = f.eval(x, k);
+        e.grad = std::max(e.grad, std::abs(g[k] - gk) / std::max(1.0, std::abs(gk)));
+      }
+    }
+  }
+  return e;
+}
+
+struct Case {
+  std::string name;
+  int degree;
+};
+
+mesh::Mesh make_mesh(const std::string& name) {
+  if (name == "quads") return mesh::make_channel_2d({1.0, 1.0, 9, 8, 1.3, false, std::nullopt});
+  if (name == "jittered_quads") {
+    return mesh::testing::jittered(
+        mesh::make_channel_2d({1.0, 1.0, 10, 10, 1.0, false, std::nullopt}), 0.025, 7);
+  }
+  if (name == "triangles") {
+    return mesh::make_channel_2d({1.0, 1.0, 8, 8, 1.0, true, std::nullopt});
+  }
+  if (name == "jittered_triangles") {
+    return mesh::testing::jittered(mesh::make_channel_2d({1.0, 1.0, 9, 9, 1.0, true, std::nullopt}),
+                                   0.025, 3);
+  }
+  if (name == "hexes") return mesh::make_box_3d({Vec3::Zero(), Vec3(1, 1, 1), 5, 5, 5});
+  return mesh::make_box_3d({Vec3::Zero(), Vec3(1, 1, 1), 3, 3, 3, true});
+}
+
+class MlsFaceReconstructionTest : public ::testing::TestWithParam<Case> {};
+
+TEST_P(MlsFaceReconstructionTest, ReproducesPolynomialsOfDegreeP) {
+  const Case& c = GetParam();
+  const mesh::Mesh m = make_mesh(c.name);
+  for (const unsigned char dirichlet : {0, 1}) {
+    const std::vector<unsigned char> mask(static_cast<std::size_t>(m.n_boundary_faces()),
+                                          dirichlet);
+    MlsReconstructionOptions opt;
+    opt.degree = c.degree;
+    const MlsFaceReconstruction rec(m, opt, mask);
+    EXPECT_TRUE(rec.cell_stats().all_at_requested_degree()) << describe(rec.cell_stats());
+    EXPECT_TRUE(rec.gauss_stats().all_at_requested_degree()) << describe(rec.gauss_stats());
+    EXPECT_EQ(rec.n_extra(), dirichlet ? rec.quadrature().offset[m.n_faces()] -
+                                             rec.quadrature().offset[m.n_internal_faces()]
+                                       : 0);
+    for (int deg = 0; deg <= c.degree; ++deg) {
+      const MaxErr e = reconstruction_error(m, rec, Poly{deg});
+      EXPECT_LT(e.value, 1e-9) << "degree " << deg << " dirichlet " << int(dirichlet);
+      EXPECT_LT(e.grad, 1e-8) << "degree " << deg << " dirichlet " << int(dirichlet);
+    }
+    // Not vacuous: a polynomial one degree higher is not reproduced.
+    const MaxErr e = reconstruction_error(m, rec, Poly{c.degree + 1});
+    EXPECT_GT(e.value, 1e-6) << "degree " << c.degree + 1;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Meshes, MlsFaceReconstructionTest,
+                         ::testing::Values(Case{"quads", 1}, Case{"quads", 2}, Case{"quads", 3},
+                                           Case{"jittered_quads", 2}, Case{"jittered_quads", 3},
+                                           Case{"triangles", 2}, Case{"triangles", 3},
+                                           Case{"jittered_triangles", 2},
+                                           Case{"jittered_triangles", 3}, Case{"hexes", 2},
+                                           Case{"hexes", 3}, Case{"tets", 2}),
+                         [](const auto& info) {
+                           return info.param.name + "_p" + std::to_string(info.param.degree);
+                         });
+
+TEST(MlsFaceReconstruction, CellMomentsOfAUnitSquareCell) {
+  // One cell [0,1]^2 (a 1 x 1 channel): <(x - 1/2)^2> = 1/12, <(x-1/2)(y-1/2)> = 0.
+  const mesh::Mesh m = mesh::make_channel_2d({1.0, 1.0, 1, 1, 1.0, false, std::nullopt});
+  const std::vector<Real> mu = cell_central_moments(m, 3);
+  ASSERT_EQ(mu.size(), 10u);
+  const Real expected[10] = {1, 0, 0, 1.0 / 12, 0, 1.0 / 12, 0, 0, 0, 0};
+  for (int k = 0; k < 10; ++k) EXPECT_NEAR(mu[k], expected[k], 1e-14) << k;
+}
+
+TEST(MlsFaceReconstruction, RejectsBadInput) {
+  const mesh::Mesh m = mesh::make_channel_2d({1.0, 1.0, 4, 4, 1.0, false, std::nullopt});
+  const std::vector<unsigned char> mask(static_cast<std::size_t>(m.n_boundary_faces()), 0);
+  MlsReconstructionOptions opt;
+  opt.degree = 4;
+  EXPECT_THROW(MlsFaceReconstruction(m, opt, mask), InputError);
+  opt.degree = 2;
+  EXPECT_THROW(MlsFaceReconstruction(m, opt, std::vector<unsigned char>(3, 0)), InputError);
+}
+
+}  // namespace
+}  // namespace frazil::fluid
