@@ -5,34 +5,63 @@ namespace frazil::fluid {
 void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
                          const MomentumSystem& sys, const FluidState& st, const VectorField& h,
                          FaceFluxPrediction& out) {
+  const Index nc = mesh.n_cells();
   const Index nf = mesh.n_faces();
   const Index ni = mesh.n_internal_faces();
+  const int dim = mesh.dim();
   const Real relax = 1.0 - sys.alpha;
   const bool transient = sys.time.dt > 0.0;
+  const bool two_levels = transient && sys.time.beta2 != 0.0;
   out.flux.assign(static_cast<std::size_t>(nf), 0.0);
   out.p_coeff.assign(static_cast<std::size_t>(nf), 0.0);
   out.d_face.assign(static_cast<std::size_t>(nf), 0.0);
-  auto cell_d = [&](Index c) { return mesh.cell_volume(c) / sys.a_tilde[c]; };
-  auto cell_ct = [&](Index c) { return sys.time_coeff[c] / sys.a_tilde[c]; };
-  auto old_part = [&](Index f, Real ct) {
-    if (!transient) return 0.0;
-    Real v = sys.time.beta1 * st.flux_old[f];
-    if (sys.time.beta2 != 0.0) v += sys.time.beta2 * st.flux_old2[f];
-    return ct * v;
+
+  // Predictor velocity u* = HbyA - (V/a~_i) grad p (all parts of H, per component diagonal).
+  std::vector<Vec3> ustar(static_cast<std::size_t>(nc), Vec3::Zero());
+  for (Index c = 0; c < nc; ++c) {
+    for (int i = 0; i < dim; ++i) {
+      const Real ad = sys.diag(i, c);
+      ustar[c][i] = h[i][c] + (sys.rhs_time[i][c] + sys.rhs_relax[i][c]) / ad -
+                    mesh.cell_volume(c) / ad * st.grad_p[c][i];
+    }
+  }
+  // Defect of a stored level: F_f - rho u_f . S_f.
+  auto defect = [&](Index f, const std::vector<Real>& flux, const VectorField& u) {
+    const Vec3& s = mesh.face_area_vector(f);
+    const Index P = mesh.owner(f);
+    Vec3 uf = u.at(P);
+    if (f < ni) {
+      const Real w = g.weight[f];
+      uf = w * uf + (1.0 - w) * u.at(mesh.neighbour(f));
+    }
+    return flux[f] - rho * uf.dot(s);
   };
+  // Relaxation and old-time parts: (1 - alpha) delta^(m-1) + c_f (beta1 delta^n + beta2 ...).
+  auto memory = [&](Index f, Real ct) {
+    Real v = relax != 0.0 ? relax * defect(f, st.flux_prev_iter, st.u_prev_iter) : 0.0;
+    if (transient) {
+      Real t = sys.time.beta1 * defect(f, st.flux_old, st.u_old);
+      if (two_levels) t += sys.time.beta2 * defect(f, st.flux_old2, st.u_old2);
+      v += ct * t;
+    }
+    return v;
+  };
+
   for (Index f = 0; f < ni; ++f) {
     const Index P = mesh.owner(f), N = mesh.neighbour(f);
     const Real w = g.weight[f];
     const Vec3& s = mesh.face_area_vector(f);
-    const Vec3 hP = h.at(P), hN = h.at(N);
-    const Vec3 hf = w * hP + (1.0 - w) * hN;
-    const Real df = w * cell_d(P) + (1.0 - w) * cell_d(N);
-    const Real ct = w * cell_ct(P) + (1.0 - w) * cell_ct(N);
+    const Vec3 uf = w * ustar[P] + (1.0 - w) * ustar[N];
+    const Real a_f = w * sys.a_tilde[P] + (1.0 - w) * sys.a_tilde[N];
+    const Real v_f = w * mesh.cell_volume(P) + (1.0 - w) * mesh.cell_volume(N);
+    const Real tc_f = w * sys.time_coeff[P] + (1.0 - w) * sys.time_coeff[N];
+    const Real df = v_f / a_f;
     const Vec3 gp = w * st.grad_p[P] + (1.0 - w) * st.grad_p[N];
+    const Vec3 e = s - g.t_vec[f];  // E_f = |S|^2/(d.S) d
     out.d_face[f] = df;
     out.p_coeff[f] = rho * df * g.coeff[f];
-    out.flux[f] = rho * hf.dot(s) + relax * st.flux_prev_iter[f] + old_part(f, ct) -
-                  out.p_coeff[f] * (st.p[N] - st.p[P]) - rho * df * gp.dot(g.t_vec[f]);
+    out.flux[f] = rho * uf.dot(s) - out.p_coeff[f] * (st.p[N] - st.p[P]) + rho * df * gp.dot(e) +
+                  memory(f, tc_f / a_f);
   }
   for (Index f = ni; f < nf; ++f) {
     const auto fb = static_cast<std::size_t>(f - ni);
@@ -46,14 +75,15 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
         out.flux[f] = 0.0;
         break;
       case FaceVelocityBc::zero_gradient: {
-        const Real df = cell_d(P);
+        const Real df = mesh.cell_volume(P) / sys.a_tilde[P];
+        const bool fixed = st.boundary.pressure_fixed[fb] != 0;
+        const Real pb = fixed ? st.boundary.pressure[fb] : st.p[P] + st.grad_p[P].dot(g.r_owner[f]);
+        const Vec3 e = s - g.t_vec[f];
         out.d_face[f] = df;
-        const Real pb = st.boundary.pressure_fixed[fb] ? st.boundary.pressure[fb]
-                                                       : st.p[P] + st.grad_p[P].dot(g.r_owner[f]);
-        out.p_coeff[f] = st.boundary.pressure_fixed[fb] ? rho * df * g.coeff[f] : 0.0;
-        out.flux[f] = rho * h.at(P).dot(s) + relax * st.flux_prev_iter[f] +
-                      old_part(f, cell_ct(P)) - rho * df * g.coeff[f] * (pb - st.p[P]) -
-                      rho * df * st.grad_p[P].dot(g.t_vec[f]);
+        out.p_coeff[f] = fixed ? rho * df * g.coeff[f] : 0.0;
+        out.flux[f] = rho * ustar[P].dot(s) - rho * df * g.coeff[f] * (pb - st.p[P]) +
+                      rho * df * st.grad_p[P].dot(e) +
+                      memory(f, sys.time_coeff[P] / sys.a_tilde[P]);
         break;
       }
     }

@@ -1,16 +1,27 @@
 #pragma once
 // Face mass fluxes by momentum interpolation (Rhie & Chow 1983), consistent with the
-// under-relaxation and the time step (Majumdar 1988, Choi 1999; method.md §1.11, §2.3):
+// under-relaxation and the time step (Majumdar 1988, Choi 1999; method.md §1.11, §2.3), written
+// for the face-velocity defect delta_f = F_f - rho u_f . S_f (u_f: linear interpolation of the
+// cell velocities of the same level):
 //
-//   F*_f = rho (H'/a~)_f . S_f + (1 - alpha) F_f^(m-1) + (rho V/(dt a~))_f (beta1 F_f^n
-//          + beta2 F_f^(n-1)) - rho D_f [ |S|^2/(d.S) (p_N - p_P) + (grad p)_f . T_f ]
+//   F*_f = rho u*_f . S_f - rho D_f [ |S|^2/(d.S) (p_N - p_P) - (grad p)_f . E_f ]
+//          + (1 - alpha) delta_f^(m-1) + c_f (beta1 delta_f^n + beta2 delta_f^(n-1))
 //
-// with D = V/a~ and ()_f linear interpolation. The relaxation and old-time parts use the stored
-// face fluxes of the previous outer iterate and time levels, not interpolated cell velocities,
-// so the converged flux does not depend on alpha or dt. Since H'/a~ ~ u + D grad p, the
-// pressure part is D_f (grad p_f . E_f - compact gradient): O(h^2) for smooth p, O(1) on a
-// checkerboard. Boundary faces: fixed flux rho u_b . S on velocity (Dirichlet) faces, 0 on
-// walls/symmetry, the same interpolation with cell values on pressure (zero-gradient) faces.
+//   u*   = HbyA - (V/a~) grad p per cell (the momentum predictor's velocity),
+//   D_f  = V_f / a~_f,   c_f = (rho V/dt)_f / a~_f,   ()_f linear interpolation of V, a~, rho V/dt.
+//
+// The relaxation and old-time parts use the stored face fluxes of the previous outer iterate and
+// time levels (through delta), not interpolated cell velocities. Taking D_f and c_f from the
+// interpolated *coefficients* (not interpolating their ratios) makes the converged defect
+//   delta_f = -rho V_f / (alpha a~_f - beta0 (rho V/dt)_f) [...] = -rho (V_f / a0_f) [...]
+// (a0 the momentum diagonal without time and relaxation) exactly independent of alpha and dt:
+// a steady state reached by time stepping is the steady solution for any dt, and a transient
+// run does not carry a dt-dependent O(h^2) defect (interpolating V/a~ and (rho V/dt)/a~
+// separately gave a first-order-in-dt error, docs/validation/fluid.md, Taylor–Green). The
+// arithmetic a~_f is the harmonic mean of D (method.md §2.3, porous jumps). The pressure part is
+// O(h^2) for smooth p and O(1) on a checkerboard. Boundary faces: fixed flux rho u_b . S on
+// velocity (Dirichlet) faces, 0 on walls/symmetry, the same interpolation with the owner values
+// (zero gradient) on pressure faces.
 
 #include <vector>
 
@@ -27,6 +38,7 @@ struct FaceFluxPrediction {
   std::vector<Real> d_face;   // D_f (T_f part of the non-orthogonal correction)
 };
 
+// h_rest_by_a: H'/a~ per cell (without the old-time and relaxation parts), as compute_hbya gives.
 void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& geom, Real density,
                          const MomentumSystem& sys, const FluidState& state,
                          const VectorField& h_rest_by_a, FaceFluxPrediction& out);
