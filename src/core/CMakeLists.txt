@@ -5,6 +5,7 @@ add_library(frazil_core
   config_schema.cpp
   config_check.cpp
   config_reader.cpp
+  toml_text_guard.cpp
   resolved_config.cpp
   config_writer.cpp
   config_doc.cpp

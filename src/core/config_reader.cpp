@@ -14,6 +14,7 @@
 
 #include "core/config_check.hpp"
 #include "core/suggest.hpp"
+#include "core/toml_text_guard.hpp"
 
 namespace frazil::config {
 
@@ -104,50 +105,16 @@ std::optional<double> as_number(const toml::node& node) {
   return std::nullopt;
 }
 
-// Whether `text` is well-formed UTF-8 (no overlong forms, surrogates or values past U+10FFFF).
-// toml++ checks files; --set arguments come straight from the command line.
-bool is_utf8(std::string_view text) {
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const auto byte = static_cast<unsigned char>(text[i]);
-    std::size_t length = 0;
-    std::uint32_t code = 0;
-    if (byte < 0x80) {
-      ++i;
-      continue;
-    } else if ((byte & 0xE0) == 0xC0) {
-      length = 2;
-      code = byte & 0x1F;
-    } else if ((byte & 0xF0) == 0xE0) {
-      length = 3;
-      code = byte & 0x0F;
-    } else if ((byte & 0xF8) == 0xF0) {
-      length = 4;
-      code = byte & 0x07;
-    } else {
-      return false;
-    }
-    if (i + length > text.size()) return false;
-    for (std::size_t k = 1; k < length; ++k) {
-      const auto next = static_cast<unsigned char>(text[i + k]);
-      if ((next & 0xC0) != 0x80) return false;
-      code = (code << 6) | (next & 0x3F);
-    }
-    constexpr std::uint32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
-    if (code < kSmallest[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) {
-      return false;
-    }
-    i += length;
-  }
-  return true;
-}
-
 class Reader {
  public:
   Reader(const Schema& schema, const std::string& source_name)
       : schema_(schema), source_name_(source_name), config_(schema, source_name) {}
 
   void read_document(std::string_view text) {
+    if (!text_is_safe_for_parser(text, source_name_)) {
+      syntax_error_ = true;
+      return;
+    }
     toml::table root;
     try {
       root = toml::parse(text, std::string_view(source_name_));
@@ -191,9 +158,10 @@ class Reader {
       accept(*key, Value(text), Origin::override, where);
       return;
     }
+    const std::string document = "value = " + text;
+    if (!text_is_safe_for_parser(document, where.file)) return;
     toml::table parsed;
     try {
-      const std::string document = "value = " + text;
       parsed = toml::parse(std::string_view(document), std::string_view("--set"));
     } catch (const toml::parse_error& error) {
       report(where, fmt::format("{}: cannot read '{}' as a TOML value ({}); expected {}", path,
@@ -251,6 +219,19 @@ class Reader {
     if (first == std::string::npos) return {};
     const auto last = text.find_last_not_of(" \t");
     return text.substr(first, last - first + 1);
+  }
+
+  // Reports text that toml++ must not see (see toml_text_guard.hpp).
+  bool text_is_safe_for_parser(std::string_view text, const std::string& file) {
+    const std::optional<MisplacedCharacter> bad = find_non_ascii_outside_strings(text);
+    if (!bad) return true;
+    const bool in_file = file == source_name_;
+    report(SourceLocation{file, in_file ? bad->line : 0, in_file ? bad->column : 0},
+           fmt::format("TOML syntax error: the character U+{:04X}{} is allowed only inside a "
+                       "quoted string or a comment (keys without quotes are ASCII letters, "
+                       "digits, '_' and '-')",
+                       bad->code_point, in_file ? "" : " in the value"));
+    return false;
   }
 
   void report(SourceLocation where, std::string message) {
