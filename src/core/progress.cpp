@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include <fmt/format.h>
 
@@ -50,13 +51,37 @@ std::string format_progress_line(const ProgressState& state) {
   return "progress " + details(state);
 }
 
+namespace {
+// The one bar drawn on a terminal now, if any; guarded by terminal_mutex with its drawing.
+ProgressBar* active_bar = nullptr;
+std::mutex terminal_mutex;
+}  // namespace
+
 ProgressBar::ProgressBar(ProgressOptions options)
     : options_(options),
       interactive_(options.interactive.value_or(::isatty(::fileno(options.stream)) == 1)),
       start_(Clock::now()),
-      last_draw_(start_) {}
+      last_draw_(start_) {
+  const std::lock_guard lock(terminal_mutex);
+  if (interactive_) active_bar = this;
+}
+
+void ProgressBar::clear_for_log_line() {
+  const std::lock_guard lock(terminal_mutex);
+  if (active_bar == nullptr || !active_bar->drawn_) return;
+  std::fputs("\r\x1b[K", active_bar->options_.stream);
+  std::fflush(active_bar->options_.stream);
+}
+
+void ProgressBar::redraw_after_log_line() {
+  const std::lock_guard lock(terminal_mutex);
+  if (active_bar == nullptr || !active_bar->drawn_) return;
+  active_bar->draw_unlocked(active_bar->last_);
+}
 
 ProgressBar::~ProgressBar() {
+  const std::lock_guard lock(terminal_mutex);
+  if (active_bar == this) active_bar = nullptr;
   if (!finished_ && drawn_ && interactive_) std::fputc('\n', options_.stream);
 }
 
@@ -70,6 +95,11 @@ void ProgressBar::update_at(std::int64_t step, double fraction, Clock::time_poin
 }
 
 void ProgressBar::draw(const ProgressState& state) {
+  const std::lock_guard lock(terminal_mutex);
+  draw_unlocked(state);
+}
+
+void ProgressBar::draw_unlocked(const ProgressState& state) {
   if (interactive_) {
     // Carriage return, the bar, then clear whatever an older, longer line left behind.
     std::fprintf(options_.stream, "\r%s\x1b[K", format_progress_bar(state).c_str());
@@ -82,10 +112,12 @@ void ProgressBar::draw(const ProgressState& state) {
 
 void ProgressBar::finish() {
   if (finished_) return;
-  draw(last_);
+  const std::lock_guard lock(terminal_mutex);
+  draw_unlocked(last_);
   if (interactive_) std::fputc('\n', options_.stream);
   std::fflush(options_.stream);
   finished_ = true;
+  if (active_bar == this) active_bar = nullptr;  // later log lines need no clearing
 }
 
 }  // namespace frazil

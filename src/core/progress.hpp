@@ -62,8 +62,15 @@ class ProgressBar {
   void update_at(std::int64_t step, double fraction, Clock::time_point now);
   bool interactive() const { return interactive_; }
 
+  // Log lines and the bar share one terminal: the console log sink (run_log.cpp) calls these
+  // around each line, so a line never lands in the middle of the bar. No-ops when no bar is
+  // drawn on a terminal.
+  static void clear_for_log_line();
+  static void redraw_after_log_line();
+
  private:
   void draw(const ProgressState& state);
+  void draw_unlocked(const ProgressState& state);  // caller holds the terminal lock
 
   ProgressOptions options_;
   bool interactive_;

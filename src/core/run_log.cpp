@@ -5,14 +5,41 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 
 #include "core/error.hpp"
+#include "core/progress.hpp"
 
 namespace frazil {
 namespace {
+
+// The console sink, made to step around a progress bar drawn on the same terminal: clear the
+// bar's line, write the log line (flushed, since the bar is on stderr and the log on stdout),
+// then draw the bar again below it.
+class BarAwareConsoleSink final : public spdlog::sinks::sink {
+ public:
+  BarAwareConsoleSink() : inner_(std::make_shared<spdlog::sinks::stdout_color_sink_mt>()) {}
+
+  void log(const spdlog::details::log_msg& message) override {
+    if (!should_log(message.level)) return;
+    ProgressBar::clear_for_log_line();
+    inner_->log(message);
+    inner_->flush();
+    ProgressBar::redraw_after_log_line();
+  }
+  void flush() override { inner_->flush(); }
+  void set_pattern(const std::string& pattern) override { inner_->set_pattern(pattern); }
+  void set_formatter(std::unique_ptr<spdlog::formatter> formatter) override {
+    inner_->set_formatter(std::move(formatter));
+  }
+
+ private:
+  std::shared_ptr<spdlog::sinks::stdout_color_sink_mt> inner_;
+};
+
 std::shared_ptr<spdlog::sinks::sink> console_sink() {
-  auto sink = std::make_shared<spdlog::sinks::stdout_color_sink_mt>();
+  auto sink = std::make_shared<BarAwareConsoleSink>();
   sink->set_pattern("[%^%l%$] %v");
   return sink;
 }
+
 }  // namespace
 
 void init_console_log(spdlog::level::level_enum level) {

@@ -96,5 +96,30 @@ TEST(Progress, TerminalModeRedrawsOneLine) {
   EXPECT_GE(std::count(text.begin(), text.end(), '\r'), 10);
 }
 
+TEST(Progress, LogLinesClearTheBarAndTheBarComesBackBelowThem) {
+  std::FILE* file = std::tmpfile();
+  ASSERT_NE(file, nullptr);
+  const auto t0 = ProgressBar::Clock::now();
+  {
+    ProgressBar bar(ProgressOptions{file, true, 5.0, 0.1});
+    ProgressBar::clear_for_log_line();  // nothing drawn yet: nothing to clear
+    EXPECT_EQ(contents(file), "");
+    bar.update_at(5, 0.5, t0 + std::chrono::seconds(1));
+    const std::size_t drawn = contents(file).size();
+    ProgressBar::clear_for_log_line();
+    EXPECT_EQ(contents(file).substr(drawn), "\r\x1b[K");
+    ProgressBar::redraw_after_log_line();
+    const std::string redrawn = contents(file).substr(drawn + 4);
+    EXPECT_EQ(redrawn.rfind("\r[", 0), 0u) << redrawn;
+    EXPECT_NE(redrawn.find(" 50%  step 5"), std::string::npos) << redrawn;
+    bar.finish();
+    const std::size_t finished = contents(file).size();
+    ProgressBar::clear_for_log_line();  // the bar's line is closed: later lines need nothing
+    ProgressBar::redraw_after_log_line();
+    EXPECT_EQ(contents(file).size(), finished);
+  }
+  std::fclose(file);
+}
+
 }  // namespace
 }  // namespace frazil
