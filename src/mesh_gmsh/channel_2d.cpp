@@ -21,12 +21,6 @@ namespace {
 
 constexpr const char* kWhat = "gmsh channel";
 
-int add_group(int dim, const std::vector<int>& tags, const std::string& name) {
-  const int g = gmsh::model::addPhysicalGroup(dim, tags);
-  gmsh::model::setPhysicalName(dim, g, name);
-  return g;
-}
-
 void check(const GmshChannelSpec& s) {
   if (!(s.length > 0.0) || !(s.height > 0.0)) {
     throw InputError(std::string(kWhat) + ": length and height must be > 0, got " +
@@ -70,12 +64,12 @@ void build_geometry(const GmshChannelSpec& s, std::vector<int>& filter_curves) {
     top = {t};
   }
   geo::synchronize();
-  add_group(1, inlet, "inlet");
-  add_group(1, outlet, "outlet");
-  add_group(1, bottom, "bottom");
-  add_group(1, top, "top");
-  if (!filter_curves.empty()) add_group(1, filter_curves, "filter");
-  add_group(2, surfaces, "fluid");
+  detail::add_physical_group(1, inlet, "inlet");
+  detail::add_physical_group(1, outlet, "outlet");
+  detail::add_physical_group(1, bottom, "bottom");
+  detail::add_physical_group(1, top, "top");
+  if (!filter_curves.empty()) detail::add_physical_group(1, filter_curves, "filter");
+  detail::add_physical_group(2, surfaces, "fluid");
 }
 
 }  // namespace

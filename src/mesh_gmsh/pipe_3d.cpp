@@ -24,12 +24,6 @@ namespace {
 
 constexpr const char* kWhat = "gmsh pipe";
 
-int add_group(int dim, const std::vector<int>& tags, const std::string& name) {
-  const int g = gmsh::model::addPhysicalGroup(dim, tags);
-  gmsh::model::setPhysicalName(dim, g, name);
-  return g;
-}
-
 void check(const GmshPipeSpec& s) {
   if (!(s.diameter > 0.0) || !(s.length > 0.0)) {
     throw InputError(std::string(kWhat) + ": diameter and length must be > 0, got " +
@@ -84,11 +78,11 @@ void build_geometry(const GmshPipeSpec& s, std::vector<int>& filter_surfaces) {
     throw RunError(std::string(kWhat) + ": unexpected OpenCASCADE topology (" +
                    std::to_string(surfaces.size()) + " surfaces)");
   }
-  add_group(2, inlet, "inlet");
-  add_group(2, outlet, "outlet");
-  add_group(2, walls, "walls");
-  if (!filter_surfaces.empty()) add_group(2, filter_surfaces, "filter");
-  add_group(3, fluid, "fluid");
+  detail::add_physical_group(2, inlet, "inlet");
+  detail::add_physical_group(2, outlet, "outlet");
+  detail::add_physical_group(2, walls, "walls");
+  if (!filter_surfaces.empty()) detail::add_physical_group(2, filter_surfaces, "filter");
+  detail::add_physical_group(3, fluid, "fluid");
 }
 
 }  // namespace

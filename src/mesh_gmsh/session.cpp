@@ -40,4 +40,10 @@ std::string GmshSession::last_error() {
   return error;
 }
 
+int add_physical_group(int dim, const std::vector<int>& tags, const std::string& name) {
+  const int group = gmsh::model::addPhysicalGroup(dim, tags);
+  gmsh::model::setPhysicalName(dim, group, name);
+  return group;
+}
+
 }  // namespace frazil::mesh_gmsh::detail

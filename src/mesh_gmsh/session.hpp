@@ -14,6 +14,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace frazil::mesh_gmsh::detail {
 
@@ -30,6 +31,10 @@ class GmshSession {
  private:
   std::unique_lock<std::mutex> lock_;
 };
+
+// Adds a named physical group of entities of dimension `dim` to the current model; returns
+// its tag. The name becomes the patch (or cell zone) name of the frazil mesh.
+int add_physical_group(int dim, const std::vector<int>& tags, const std::string& name);
 
 // Runs f; if Gmsh throws, calls fail(Gmsh's message), which must throw the frazil exception
 // wanted. Exceptions that are already frazil errors (std::runtime_error subclasses thrown by

@@ -63,6 +63,13 @@ StopMeasure stop_measure(std::span<const Real> lambda, std::span<const Real> phi
   return {viol, act};
 }
 
+void record_stop(SolverResult& result, int iterations, const StopMeasure& m, Real tolerance) {
+  result.iterations = iterations;
+  result.violation = m.violation;
+  result.active_gap = m.active_gap;
+  result.converged = m.converged(tolerance);
+}
+
 Real dot(std::span<const Real> a, std::span<const Real> b) {
   Real s = 0;
   const auto n = static_cast<std::ptrdiff_t>(a.size());

@@ -9,6 +9,7 @@
 #include <span>
 
 #include "particles/contact/contact_problem.hpp"
+#include "particles/contact/solver.hpp"
 
 namespace frazil::particles::contact {
 
@@ -29,6 +30,8 @@ struct StopMeasure {
   bool converged(Real tol) const { return violation <= tol && active_gap <= tol; }
 };
 StopMeasure stop_measure(std::span<const Real> lambda, std::span<const Real> phi);
+// Puts the iteration count and the final stopping measure into a solver's result.
+void record_stop(SolverResult& result, int iterations, const StopMeasure& m, Real tolerance);
 
 Real dot(std::span<const Real> a, std::span<const Real> b);
 

@@ -95,10 +95,7 @@ SolverResult solve_apgd(const ContactProblem& pb, const SolverOptions& opt, std:
   std::copy(best.begin(), best.end(), lambda.begin());
   product(pb, lambda, v, phi);
   m = stop_measure(lambda, phi);
-  res.iterations = k;
-  res.violation = m.violation;
-  res.active_gap = m.active_gap;
-  res.converged = m.converged(opt.tolerance);
+  record_stop(res, k, m, opt.tolerance);
   return res;
 }
 

@@ -57,10 +57,7 @@ SolverResult solve_pgs(const ContactProblem& pb, const SolverOptions& opt, std::
   // Rebuild v from lambda exactly (removes the round-off drift of incremental updates).
   product(pb, lambda, v, phi);
   m = stop_measure(lambda, phi);
-  res.iterations = k;
-  res.violation = m.violation;
-  res.active_gap = m.active_gap;
-  res.converged = m.converged(opt.tolerance);
+  record_stop(res, k, m, opt.tolerance);
   return res;
 }
 

@@ -57,10 +57,7 @@ SolverResult solve_uzawa(const ContactProblem& pb, const SolverOptions& opt, std
     q = q_new;
     m = stop_measure(lambda, phi);
   }
-  res.iterations = k;
-  res.violation = m.violation;
-  res.active_gap = m.active_gap;
-  res.converged = m.converged(opt.tolerance);
+  record_stop(res, k, m, opt.tolerance);
   return res;
 }
 
