@@ -11,6 +11,7 @@ add_library(frazil_render
   legend.cpp
   map_figure.cpp
   particles_plot.cpp
+  run_comparison.cpp
   run_figures.cpp
   series_plot.cpp
   viridis_table.cpp

@@ -8,3 +8,5 @@ frazil_add_test(NAME test_render_series LABEL unit SOURCES test_render_series.cp
                 LIBS frazil_render)
 frazil_add_test(NAME test_render_run_figures LABEL unit SOURCES test_render_run_figures.cpp
                 LIBS frazil_render)
+frazil_add_test(NAME test_render_run_comparison LABEL unit SOURCES test_render_run_comparison.cpp
+                LIBS frazil_render)
