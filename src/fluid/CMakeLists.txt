@@ -6,6 +6,8 @@ add_library(frazil_fluid
   fv_pattern.cpp
   gradient.cpp
   mls_face_reconstruction.cpp
+  mls_flux_correction.cpp
+  mls_gradient.cpp
   momentum_predictor.cpp
   monitors.cpp
   piso_solver.cpp

@@ -18,8 +18,7 @@ void require(bool ok, const std::string& key, Real value, const std::string& ran
 void validate(const FluidParams& p) {
   require(p.density > 0.0, "density", p.density, "(0, inf) kg/m^3");
   require(p.viscosity > 0.0, "viscosity", p.viscosity, "(0, inf) Pa s");
-  require(p.order == 1, "order", p.order,
-          "{1} (degrees 2-3 need the MLS reconstruction of src/mls, not wired yet)");
+  require(p.order >= 1 && p.order <= 3, "order", p.order, "{1, 2, 3}");
   require(p.central_blending >= 0.0 && p.central_blending <= 1.0, "central_blending",
           p.central_blending, "[0, 1]");
   require(p.relax_velocity > 0.0 && p.relax_velocity <= 1.0, "relax_velocity", p.relax_velocity,

@@ -18,8 +18,10 @@ struct FluidParams {
   Real viscosity = 1.0;  // mu [Pa s], > 0: used unless set_viscosity_field() gives a cell field
 
   // --- discretisation ------------------------------------------------------------------------
-  // MLS degree p of the face reconstruction (method.md §1.7): 1 = linear (2nd-order scheme).
-  // Only p = 1 (least-squares gradient reconstruction) is available until src/mls lands.
+  // Degree p of the face reconstruction (method.md §1.7): 1 = linear with the least-squares
+  // gradient (2nd-order scheme); 2, 3 = MLS quadratic / cubic reconstruction at the face Gauss
+  // points by deferred correction (mls_face_reconstruction.hpp) and the face-integral MLS
+  // pressure gradient (mls_gradient.hpp).
   int order = 1;
   // Convective face value: (1 - central_blending) * upwind-biased reconstruction
   // + central_blending * mean of the two reconstructions (method.md §1.9); [0, 1].

@@ -4,6 +4,8 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "fluid/mls_flux_correction.hpp"
+#include "fluid/mls_gradient.hpp"
 #include "fluid/pressure_corrector.hpp"
 
 namespace frazil::fluid {
@@ -55,6 +57,13 @@ void FluidSolver::ensure_operators() {
   }
   grad_u_op_ = std::make_unique<LeastSquaresGradient>(*mesh_, u_mask);
   grad_p_op_ = std::make_unique<LeastSquaresGradient>(*mesh_, p_mask);
+  if (params_.order >= 2) {  // MLS degree p: method.md §1.7-1.10, mls_gradient.hpp
+    MlsReconstructionOptions mo;
+    mo.degree = params_.order;
+    grad_p_op_ = std::make_unique<MlsFaceIntegralGradient>(*mesh_, mo, p_mask);
+    mls_u_ = std::make_unique<MlsFaceReconstruction>(*mesh_, mo, velocity_dirichlet_mask(b));
+    mls_flux_ = std::make_unique<MlsFluxCorrection>(*mesh_, mo);
+  }
   operators_dirty_ = false;
 }
 
@@ -236,7 +245,10 @@ MomentumReport FluidSolver::predict_momentum(const TimeDiscretisation& td, Real 
   update_velocity_gradients();
   state_.u_prev_iter = state_.u;
   state_.flux_prev_iter = state_.flux;
-  const MomentumInputs in{*mesh_, geom_, pattern_, params_, state_, td, alpha_u};
+  MomentumInputs in{*mesh_, geom_, pattern_, params_, state_, td, alpha_u};
+  in.mls = mls_u_.get();  // order >= 2
+  in.bcs = &bcs_;
+  in.boundary_time = state_.time + td.dt;
   assemble_momentum(in, momentum_);
   return solve_momentum(*mesh_, momentum_, state_.grad_p, state_.boundary.velocity,
                         *momentum_solver_, momentum_work_, state_.u);
@@ -246,6 +258,10 @@ void FluidSolver::correct(Real alpha_p, IterationReport& report) {
   const mesh::Mesh& m = *mesh_;
   compute_hbya(m, momentum_, state_.u, h_rest_by_a_, hbya_);
   predict_face_fluxes(m, geom_, params_.density, momentum_, state_, h_rest_by_a_, prediction_);
+  if (mls_flux_) {  // order >= 2: Gauss-point fluxes (mls_flux_correction.hpp)
+    mls_flux_->apply(m, geom_, params_.density, h_rest_by_a_, state_.boundary, &bcs_,
+                     state_.time + momentum_.time.dt, prediction_.flux);
+  }
   const PressureInputs in{m,
                           geom_,
                           pattern_,

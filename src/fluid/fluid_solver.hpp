@@ -27,6 +27,7 @@
 #include "fluid/fv_geometry.hpp"
 #include "fluid/fv_pattern.hpp"
 #include "fluid/gradient.hpp"
+#include "fluid/mls_flux_correction.hpp"
 #include "fluid/momentum_predictor.hpp"
 #include "fluid/rhie_chow.hpp"
 #include "fluid/step_report.hpp"
@@ -102,6 +103,8 @@ class FluidSolver {
   FvPattern pattern_;
   FluidState state_;
   std::unique_ptr<GradientOperator> grad_u_op_, grad_p_op_;
+  std::unique_ptr<MlsFaceReconstruction> mls_u_;  // order >= 2 (momentum_predictor.hpp)
+  std::unique_ptr<MlsFluxCorrection> mls_flux_;   // order >= 2 (mls_flux_correction.hpp)
   bool operators_dirty_ = true;
   std::unique_ptr<linalg::LinearSolver> momentum_solver_, pressure_solver_;
   MomentumSystem momentum_;

@@ -1,9 +1,21 @@
 #include "fluid/momentum_predictor.hpp"
 
+#include "fluid/mls_flux_correction.hpp"
+
 #include <algorithm>
 #include <cmath>
 
+#include "fluid/gradient.hpp"
+
 namespace frazil::fluid {
+
+std::vector<unsigned char> velocity_dirichlet_mask(const BoundaryFaceData& boundary) {
+  std::vector<unsigned char> mask(boundary.velocity_kind.size(), 0);
+  for (std::size_t k = 0; k < mask.size(); ++k) {
+    mask[k] = boundary.velocity_kind[k] == FaceVelocityBc::dirichlet ? 1 : 0;
+  }
+  return mask;
+}
 
 void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
   const mesh::Mesh& mesh = in.mesh;
@@ -31,6 +43,24 @@ void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
   sys.time = in.time;
   sys.alpha = in.alpha_u;
 
+  // Degree p >= 2: fields [cells..., Dirichlet Gauss points...] for the MLS reconstruction.
+  const MlsFaceReconstruction* rec = in.mls;
+  std::array<std::vector<Real>, 3> field;
+  std::vector<Vec3> ub_gauss;
+  if (rec != nullptr) {
+    ub_gauss =
+        boundary_gauss_velocity(mesh, rec->quadrature(), st.boundary, in.bcs, in.boundary_time);
+    for (int i = 0; i < dim; ++i) {
+      field[i].assign(st.u[i].begin(), st.u[i].end());
+      field[i].resize(static_cast<std::size_t>(rec->n_columns()));
+      for (Index e = 0; e < rec->n_extra(); ++e)
+        field[i][nc + e] = ub_gauss[rec->extra_gauss(e)][i];
+    }
+  }
+
+  std::vector<std::array<Real, 3>> uL, uR;  // per Gauss point of one face (p >= 2)
+  std::vector<Real> un;
+
   // Internal faces: upwind + two-point diffusion implicit, the rest deferred.
   for (Index f = 0; f < ni; ++f) {
     const Index P = mesh.owner(f), N = mesh.neighbour(f);
@@ -43,6 +73,49 @@ void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
     vals[in.pattern.owner_row[f]] += -std::max(-F, 0.0) - dcoef;
     vals[in.pattern.neighbour_row[f]] += -std::max(F, 0.0) - dcoef;
     const Vec3& s = mesh.face_area_vector(f);
+    if (rec != nullptr) {
+      // Gauss-point mass fluxes F_G = F + rho (u_G - mean_G u_G) . S, u_G the mean of the two
+      // reconstructions (method.md §1.9: the flux of u_n u_i is not F times the mean of u_i).
+      const auto& qd = rec->quadrature();
+      const Index q0 = qd.offset[f], nq = qd.offset[f + 1] - q0;
+      uL.assign(static_cast<std::size_t>(nq), {0.0, 0.0, 0.0});
+      uR.assign(static_cast<std::size_t>(nq), {0.0, 0.0, 0.0});
+      un.assign(static_cast<std::size_t>(nq), 0.0);
+      std::array<Vec3, 3> gq{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+      Real un_mean = 0.0;
+      for (Index k = 0; k < nq; ++k) {
+        const Index q = q0 + k;
+        for (int i = 0; i < dim; ++i) {
+          uL[k][i] = rec->value_left(q, field[i]);
+          uR[k][i] = rec->value_right(q, field[i]);
+          un[k] += 0.5 * (uL[k][i] + uR[k][i]) * s[i];
+          gq[i] += qd.weights[q] * rec->gradient(q, field[i]);
+        }
+        un_mean += qd.weights[q] * un[k];
+      }
+      std::array<Real, 3> conv{0.0, 0.0, 0.0};
+      for (Index k = 0; k < nq; ++k) {
+        const Real wq = qd.weights[q0 + k];
+        const Real fq = F + rho * (un[k] - un_mean);
+        for (int i = 0; i < dim; ++i) {
+          const Real up = fq >= 0.0 ? uL[k][i] : uR[k][i];
+          conv[i] += wq * fq * ((1.0 - gamma) * up + gamma * 0.5 * (uL[k][i] + uR[k][i]));
+        }
+      }
+      for (int i = 0; i < dim; ++i) {
+        const Real uP = st.u[i][P], uN = st.u[i][N];
+        const Real u_ud = F >= 0.0 ? uP : uN;
+        Real flux_corr = -(conv[i] - F * u_ud) + mu_f * (gq[i].dot(s) - g.coeff[f] * (uN - uP));
+        if (prm.viscous_transpose) {
+          Real tr = 0.0;
+          for (int j = 0; j < dim; ++j) tr += gq[j][i] * s[j] - gq[j][j] * s[i];
+          flux_corr += mu_f * tr;
+        }
+        sys.rhs_rest[i][P] += flux_corr;
+        sys.rhs_rest[i][N] -= flux_corr;
+      }
+      continue;
+    }
     std::array<Vec3, 3> gbar;
     for (int j = 0; j < dim; ++j) gbar[j] = w * st.grad_u[j][P] + (1.0 - w) * st.grad_u[j][N];
     for (int i = 0; i < dim; ++i) {
@@ -75,11 +148,43 @@ void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
         const Vec3& ub = st.boundary.velocity[fb];
         const Real dcoef = mu * g.coeff[f];
         a[P] += dcoef;
+        if (rec != nullptr) {
+          const auto& qd = rec->quadrature();
+          std::array<Real, 3> conv{0.0, 0.0, 0.0};
+          std::array<Vec3, 3> gq{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+          for (Index q = qd.offset[f]; q < qd.offset[f + 1]; ++q) {
+            const Real wq = qd.weights[q];
+            const Real mq = rho * ub_gauss[q].dot(s);
+            for (int i = 0; i < dim; ++i) {
+              conv[i] += wq * mq * ub_gauss[q][i];
+              gq[i] += wq * rec->gradient(q, field[i]);
+            }
+          }
+          for (int i = 0; i < dim; ++i) {
+            Real b =
+                dcoef * ub[i] + mu * (gq[i].dot(s) - g.coeff[f] * (ub[i] - st.u[i][P])) - conv[i];
+            if (prm.viscous_transpose) {
+              Real tr = 0.0;
+              for (int j = 0; j < dim; ++j) tr += gq[j][i] * s[j] - gq[j][j] * s[i];
+              b += mu * tr;
+            }
+            sys.rhs_rest[i][P] += b;
+          }
+          break;
+        }
+        // Wall gradient (issue #6, gradient.hpp boundary_face_gradient): second order, where
+        // grad u_P and the two-point (u_b - u_P)/delta are first order; implicit part
+        // dcoef (u_b - u_P), the rest deferred.
+        std::array<Vec3, 3> gw;
+        for (int j = 0; j < dim; ++j) {
+          gw[j] = boundary_face_gradient(mesh, g, f, st.u[j], st.grad_u[j], ub[j]);
+        }
         for (int i = 0; i < dim; ++i) {
-          Real b = dcoef * ub[i] + mu * st.grad_u[i][P].dot(g.t_vec[f]) - F * ub[i];
+          Real b =
+              dcoef * ub[i] + mu * (gw[i].dot(s) - g.coeff[f] * (ub[i] - st.u[i][P])) - F * ub[i];
           if (prm.viscous_transpose) {
             Real tr = 0.0;
-            for (int j = 0; j < dim; ++j) tr += st.grad_u[j][P][i] * s[j];
+            for (int j = 0; j < dim; ++j) tr += gw[j][i] * s[j];
             b += mu * tr;
           }
           sys.rhs_rest[i][P] += b;

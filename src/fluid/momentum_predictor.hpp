@@ -12,16 +12,33 @@
 //               a_P += V S_p; explicit source b_P += V S_u;
 //   relaxation  implicit (Patankar): a_P/alpha, b += (1 - alpha) a_P/alpha u^(m-1).
 //
+// Degrees p >= 2 (MomentumInputs::mls set, method.md §1.9-1.10): the deferred correction uses
+// the MLS face reconstruction at the face Gauss points instead — convection
+// -F sum_G w_G (u_up(x_G) - u_upwind1), u_up the owner/neighbour reconstruction by the sign of
+// F (blended with their mean by central_blending); diffusion mu_f (sum_G w_G grad u(x_G) . S_f
+// - |S|^2/(d.S) (u_N - u_P)) plus the transpose term with the same Gauss-point gradients in
+// the form mu_f [(grad u)^T - (div u) I] . S_f: for solenoidal u its divergence is the same
+// (grad u)^T . grad(mu) as the plain transpose term, but it drops the explicit constant-mu
+// grad(div u) part, which made the p = 3 deferred-correction iteration diverge (Kovasznay
+// 48 x 36 mesh, docs/validation/fluid.md "MLS orders 2–3"). Convective Gauss-point mass fluxes
+// F_G = F + rho (u_G - mean u_G) . S, u_G the mean of the two reconstructions.
+// Dirichlet faces take the boundary values at their Gauss points from the BoundaryConditions
+// (when the patch profile matches the face value the solver evaluated) and the exact boundary
+// momentum flux rho sum_G w_G (u_b.S) u_b. Zero-gradient and symmetry faces keep the order-1
+// treatment. Order 1 (mls == nullptr) is unchanged.
+//
 // The parts of b are kept apart (rest / old-time / relaxation) because the Rhie–Chow
 // interpolation (rhie_chow.hpp) treats the last two with stored face fluxes (method.md §2.3).
 
 #include <array>
 #include <vector>
 
+#include "fluid/boundary_conditions.hpp"
 #include "fluid/fluid_params.hpp"
 #include "fluid/fluid_state.hpp"
 #include "fluid/fv_geometry.hpp"
 #include "fluid/fv_pattern.hpp"
+#include "fluid/mls_face_reconstruction.hpp"
 #include "linalg/linear_solver.hpp"
 #include "mesh/mesh.hpp"
 
@@ -49,7 +66,15 @@ struct MomentumInputs {
   const FluidState& state;
   TimeDiscretisation time;
   Real alpha_u;
+  // p >= 2: the velocity reconstruction (Dirichlet mask = velocity Dirichlet faces), the
+  // conditions and the time at which the boundary values hold. nullptr: order-1 path.
+  const MlsFaceReconstruction* mls = nullptr;
+  const BoundaryConditions* bcs = nullptr;
+  Real boundary_time = 0.0;
 };
+
+// Velocity Dirichlet mask for the MLS reconstruction: 1 on faces with FaceVelocityBc::dirichlet.
+std::vector<unsigned char> velocity_dirichlet_mask(const BoundaryFaceData& boundary);
 
 void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys);
 

@@ -33,7 +33,7 @@ TEST(FluidSolver, InvalidInputsAreInputErrors) {
   p.algorithm = "pimple";
   EXPECT_THROW(FluidSolver(m, p, BoundaryConditions(m)), InputError);
   p = FluidParams{};
-  p.order = 2;  // not available yet: must say so, not run order 1 silently
+  p.order = 4;  // degrees 1..3 only: must say so, not run another degree silently
   EXPECT_THROW(FluidSolver(m, p, BoundaryConditions(m)), InputError);
   BoundaryConditions bcs(m);
   EXPECT_THROW(bcs.set("nozzle", PatchBc::no_slip_wall()), InputError);

@@ -2,3 +2,6 @@ frazil_add_test(NAME test_fluid_verification LABEL verification
   SOURCES test_poiseuille.cpp test_cavity.cpp test_kovasznay.cpp test_taylor_green.cpp
           test_porous_block.cpp test_square_duct.cpp
   LIBS frazil_fluid)
+frazil_add_test(NAME test_fluid_kovasznay_mls LABEL verification
+  SOURCES test_kovasznay_mls.cpp
+  LIBS frazil_fluid)

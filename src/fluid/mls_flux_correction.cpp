@@ -1,0 +1,63 @@
+#include "fluid/mls_flux_correction.hpp"
+
+namespace frazil::fluid {
+
+std::vector<Vec3> boundary_gauss_velocity(const mesh::Mesh& mesh, const mesh::FaceQuadrature& quad,
+                                          const BoundaryFaceData& boundary,
+                                          const BoundaryConditions* bcs, Real t) {
+  const Index ni = mesh.n_internal_faces();
+  std::vector<Vec3> ub(quad.points.size(), Vec3::Zero());
+  for (Index f = ni; f < mesh.n_faces(); ++f) {
+    const auto fb = static_cast<std::size_t>(f - ni);
+    const Vec3& uc = boundary.velocity[fb];
+    const PatchBc* bc = bcs != nullptr ? &bcs->of_patch(mesh.patch_of_face(f)) : nullptr;
+    bool profile =
+        bc != nullptr && bc->velocity && boundary.velocity_kind[fb] == FaceVelocityBc::dirichlet;
+    if (profile) {
+      const Vec3 at_centroid = bc->velocity(mesh.face_centroid(f), t);
+      profile = (at_centroid - uc).norm() <= 1e-12 * (1.0 + uc.norm());
+    }
+    for (Index q = quad.offset[f]; q < quad.offset[f + 1]; ++q) {
+      ub[q] = profile ? bc->velocity(quad.points[q], t) : uc;
+    }
+  }
+  return ub;
+}
+
+MlsFluxCorrection::MlsFluxCorrection(const mesh::Mesh& mesh,
+                                     const MlsReconstructionOptions& options)
+    : rec_(mesh, options,
+           std::vector<unsigned char>(static_cast<std::size_t>(mesh.n_boundary_faces()), 0)) {}
+
+void MlsFluxCorrection::apply(const mesh::Mesh& mesh, const FvGeometry& geom, Real density,
+                              const VectorField& h, const BoundaryFaceData& boundary,
+                              const BoundaryConditions* bcs, Real t,
+                              std::vector<Real>& flux) const {
+  const Index ni = mesh.n_internal_faces();
+  const int dim = mesh.dim();
+  const auto& qd = rec_.quadrature();
+  for (Index f = 0; f < ni; ++f) {
+    const Index P = mesh.owner(f), N = mesh.neighbour(f);
+    const Real w = geom.weight[f];
+    const Vec3& s = mesh.face_area_vector(f);
+    Real d = 0.0;
+    for (int i = 0; i < dim; ++i) {
+      Real hq = 0.0;
+      for (Index q = qd.offset[f]; q < qd.offset[f + 1]; ++q) {
+        hq += qd.weights[q] * 0.5 * (rec_.value_left(q, h[i]) + rec_.value_right(q, h[i]));
+      }
+      d += (hq - (w * h[i][P] + (1.0 - w) * h[i][N])) * s[i];
+    }
+    flux[f] += density * d;
+  }
+  const std::vector<Vec3> ub = boundary_gauss_velocity(mesh, qd, boundary, bcs, t);
+  for (Index f = ni; f < mesh.n_faces(); ++f) {
+    const auto fb = static_cast<std::size_t>(f - ni);
+    if (boundary.velocity_kind[fb] != FaceVelocityBc::dirichlet) continue;
+    Vec3 mean = Vec3::Zero();
+    for (Index q = qd.offset[f]; q < qd.offset[f + 1]; ++q) mean += qd.weights[q] * ub[q];
+    flux[f] += density * (mean - boundary.velocity[fb]).dot(mesh.face_area_vector(f));
+  }
+}
+
+}  // namespace frazil::fluid

@@ -1,0 +1,43 @@
+#include "fluid/mls_gradient.hpp"
+
+#include <algorithm>
+
+namespace frazil::fluid {
+
+MlsFaceIntegralGradient::MlsFaceIntegralGradient(const mesh::Mesh& mesh,
+                                                 const MlsReconstructionOptions& options,
+                                                 const std::vector<unsigned char>& dirichlet)
+    : mesh_(&mesh), dirichlet_(dirichlet), rec_(mesh, options, dirichlet) {}
+
+void MlsFaceIntegralGradient::apply(std::span<const Real> cell_values,
+                                    std::span<const Real> boundary_values,
+                                    std::span<Vec3> grad) const {
+  const mesh::Mesh& m = *mesh_;
+  const Index nc = m.n_cells();
+  const Index ni = m.n_internal_faces();
+  std::vector<Real> field(static_cast<std::size_t>(rec_.n_columns()));
+  std::copy(cell_values.begin(), cell_values.begin() + nc, field.begin());
+  for (Index e = 0; e < rec_.n_extra(); ++e) {
+    field[nc + e] = boundary_values[rec_.extra_face(e) - ni];
+  }
+  std::fill(grad.begin(), grad.begin() + nc, Vec3::Zero());
+  const auto& qd = rec_.quadrature();
+  for (Index f = 0; f < m.n_faces(); ++f) {
+    Real phi = 0.0;
+    const bool fixed = f >= ni && dirichlet_[static_cast<std::size_t>(f - ni)] != 0;
+    if (fixed) {
+      phi = boundary_values[f - ni];
+    } else {
+      for (Index q = qd.offset[f]; q < qd.offset[f + 1]; ++q) {
+        const Real left = rec_.value_left(q, field);
+        phi += qd.weights[q] * (f < ni ? 0.5 * (left + rec_.value_right(q, field)) : left);
+      }
+    }
+    const Vec3 s = phi * m.face_area_vector(f);
+    grad[m.owner(f)] += s;
+    if (f < ni) grad[m.neighbour(f)] -= s;
+  }
+  for (Index c = 0; c < nc; ++c) grad[c] /= m.cell_volume(c);
+}
+
+}  // namespace frazil::fluid

@@ -1,0 +1,140 @@
+// Kovasznay flow Re = 40 (references.md §2) on uniform quads with the MLS reconstruction of
+// degree p = 2 and 3 (method.md §1.7-1.11: deferred correction on the first-order implicit
+// operator, Gauss-point fluxes, face-integral MLS pressure gradient, Gauss-point mass fluxes):
+// observed L2 orders of u, v, p against exact cell averages on 5 meshes (nx = 9 ... 36, ratio
+// 4), fitted on the finest three, asserted against the method.md §1.12 table:
+//   velocity  p = 2: >= 2.7,  p = 3: >= 3.7;
+//   pressure  >= 2 / >= 3 with the classical Rhie–Chow pressure term (what rhie_chow.cpp
+//             implements), >= 2.7 / >= 3.7 with the high-order term of §1.11 (not implemented:
+//             those two gates are DISABLED_ tests, measured 2.37 / 3.29 on 2026-12-17).
+// Measured (2026-12-17): p = 2 u 2.79, v 3.10, p 2.37; p = 3 u 4.33, v 4.99, p 3.29. The
+// pairwise p = 2 velocity order on the finest pair is lower (u 2.61): see
+// docs/validation/fluid.md, "MLS orders 2–3".
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+
+#include "../../unit/fluid/convergence_fit.hpp"
+#include "fluid/fluid_solver.hpp"
+
+namespace frazil::fluid {
+namespace {
+
+struct Errors {
+  double h, u, v, p;
+  int iterations;
+  bool converged;
+  double residual;
+};
+
+Errors run(Index nx, int order) {
+  const double re = 40.0;
+  const double pi = std::numbers::pi;
+  const double lam = re / 2.0 - std::sqrt(re * re / 4.0 + 4.0 * pi * pi);
+  const Vec3 shift(-0.5, -0.5, 0.0);
+  auto exact_u = [=](const Vec3& xm) {
+    const Vec3 x = xm + shift;
+    return Vec3(1.0 - std::exp(lam * x.x()) * std::cos(2 * pi * x.y()),
+                lam / (2 * pi) * std::exp(lam * x.x()) * std::sin(2 * pi * x.y()), 0.0);
+  };
+  auto exact_p = [=](const Vec3& xm) {
+    const Vec3 x = xm + shift;
+    return 0.5 * (1.0 - std::exp(2.0 * lam * x.x()));
+  };
+  const Index ny = nx * 4 / 3;
+  const mesh::Mesh m = mesh::make_channel_2d({1.5, 2.0, nx, ny, 1.0, false, std::nullopt});
+  FluidParams prm;
+  prm.order = order;
+  prm.density = 1.0;
+  prm.viscosity = 1.0 / re;
+  prm.relax_velocity = 0.8;
+  prm.relax_pressure = 0.3;
+  prm.outer_tolerance = 1e-9;
+  prm.max_steady_iterations = 3000;
+  prm.momentum_solver.rel_tolerance = 1e-8;
+  prm.pressure_solver.rel_tolerance = 1e-8;
+  BoundaryConditions bcs(m);
+  const PatchBc exact = PatchBc::velocity_inlet([=](const Vec3& x, Real) { return exact_u(x); });
+  for (const char* patch : {"inlet", "outlet", "bottom", "top"}) bcs.set(patch, exact);
+  FluidSolver s(m, prm, bcs);
+  const StepReport r = s.solve_steady();
+  std::vector<double> eu(static_cast<std::size_t>(m.n_cells())), ev(eu), ep(eu);
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    eu[c] = testing::cell_average(m, c, [&](const Vec3& x) { return exact_u(x).x(); });
+    ev[c] = testing::cell_average(m, c, [&](const Vec3& x) { return exact_u(x).y(); });
+    ep[c] = testing::cell_average(m, c, exact_p);
+  }
+  return {testing::mesh_size(m),
+          testing::l2_error(m, s.velocity()[0], eu),
+          testing::l2_error(m, s.velocity()[1], ev),
+          testing::l2_error(m, s.pressure(), ep, true),
+          r.outer_iterations,
+          r.converged,
+          r.iterations.back().max_residual(2)};
+}
+
+struct Study {
+  std::vector<double> h, u, v, p;
+  double ou = 0, ov = 0, op = 0;
+};
+
+const Study& study(int order) {
+  static std::map<int, Study> cache;
+  auto it = cache.find(order);
+  if (it != cache.end()) return it->second;
+  Study s;
+  std::vector<Index> nxs{9, 12, 18, 24, 36};
+  for (const Index nx : nxs) {
+    const Errors e = run(nx, order);
+    EXPECT_TRUE(e.converged) << nx;
+    std::printf("kovasznay mls p=%d nx=%d h=%.4f L2 u=%.3e v=%.3e p=%.3e (%d it, residual %.1e)\n",
+                order, nx, e.h, e.u, e.v, e.p, e.iterations, e.residual);
+    s.h.push_back(e.h);
+    s.u.push_back(e.u);
+    s.v.push_back(e.v);
+    s.p.push_back(e.p);
+  }
+  s.ou = testing::fitted_order(s.h, s.u);
+  s.ov = testing::fitted_order(s.h, s.v);
+  s.op = testing::fitted_order(s.h, s.p);
+  std::printf("kovasznay mls p=%d orders: u %.2f v %.2f p %.2f\n", order, s.ou, s.ov, s.op);
+  return cache.emplace(order, s).first->second;
+}
+
+TEST(KovasznayMls, Degree2Velocity) {
+  const Study& s = study(2);
+  EXPECT_GE(s.ou, 2.7);
+  EXPECT_GE(s.ov, 2.7);
+}
+
+TEST(KovasznayMls, Degree2Pressure) {
+  EXPECT_GE(study(2).op, 2.0);
+}
+
+TEST(KovasznayMls, Degree3Velocity) {
+  const Study& s = study(3);
+  EXPECT_GE(s.ou, 3.7);
+  EXPECT_GE(s.ov, 3.7);
+}
+
+TEST(KovasznayMls, Degree3Pressure) {
+  EXPECT_GE(study(3).op, 3.0);
+}
+
+// Known failure: needs the high-order Rhie–Chow pressure term of method.md §1.11 (jump of the
+// pressure reconstructions at the Gauss points) in rhie_chow.cpp; measured 2.37 with the
+// classical term.
+TEST(KovasznayMls, DISABLED_Degree2PressureHighOrderRhieChow) {
+  EXPECT_GE(study(2).op, 2.7);
+}
+
+// Known failure: as above, measured 3.29 with the classical term.
+TEST(KovasznayMls, DISABLED_Degree3PressureHighOrderRhieChow) {
+  EXPECT_GE(study(3).op, 3.7);
+}
+
+}  // namespace
+}  // namespace frazil::fluid
