@@ -21,7 +21,7 @@ const std::vector<std::string> kFilterSeriesColumns{
     // deposit and extras
     "bed_height", "deposit_thickness", "deposit_mean_alpha", "deposit_fuel_fraction",
     "pressure_drop_filter_faces", "filter_force", "deposit_drag", "max_alpha", "capped_cells",
-    "substeps", "momentum_balance_error"};
+    "substeps", "momentum_balance_error", "inlet_velocity"};
 
 fluid::FluidParams FilterCaseParams::default_fluid() {
   fluid::FluidParams f;
@@ -80,6 +80,13 @@ void FilterCaseParams::validate() const {
   if (!(filter_x > 0 && filter_x < length)) fail("filter_x must be inside (0, length)");
   if (nx < 2 || ny < 1) fail("nx must be >= 2 and ny >= 1");
   if (!(inlet_velocity > 0)) fail("inlet_velocity must be > 0");
+  if (pump_curve) {
+    if (!(pump_relaxation > 0 && pump_relaxation <= 1)) fail("pump_relaxation must be in (0, 1]");
+    if (inlet_velocity * height > pump_curve->max_flow_rate())
+      fail("the initial inlet flow rate inlet_velocity * height = " +
+           std::to_string(inlet_velocity * height) + " m^2/s exceeds the pump's free delivery " +
+           std::to_string(pump_curve->max_flow_rate()) + " m^2/s");
+  }
   if (!(dt > 0)) fail("dt must be > 0");
   if (steps < 1) fail("steps must be >= 1");
   if (particles.dim != 2) fail("particles.dim must be 2 (the case is 2D)");
@@ -131,7 +138,16 @@ FilterCaseResult run_filter_case(const FilterCaseParams& params,
   const Real filter_x =
       zone && !zone->faces.empty() ? mesh.face_centroid(zone->faces[0])[0] : params.filter_x;
   fluid::BoundaryConditions bcs(mesh);
-  bcs.set("inlet", fluid::PatchBc::uniform_inlet(Vec3(params.inlet_velocity, 0, 0)));
+  std::optional<fluid::PumpCurveInlet> pump;
+  if (params.pump_curve) {
+    fluid::PumpCurveInletSettings ps;
+    ps.relaxation = params.pump_relaxation;
+    ps.initial_flow_rate = params.inlet_velocity * params.height;
+    pump.emplace(mesh, *params.pump_curve, ps, params.fluid.density);
+    bcs.set("inlet", pump->boundary_condition());
+  } else {
+    bcs.set("inlet", fluid::PatchBc::uniform_inlet(Vec3(params.inlet_velocity, 0, 0)));
+  }
   bcs.set("outlet", fluid::PatchBc::pressure_outlet(0.0));
   fluid::FluidSolver fluid(mesh, params.fluid, bcs);
   fluid.set_initial_condition([&](const Vec3&) { return Vec3(params.inlet_velocity, 0, 0); },
@@ -183,7 +199,9 @@ FilterCaseResult run_filter_case(const FilterCaseParams& params,
 
   for (long n = 0; n < params.steps; ++n) {
     FilterMonitors m;
+    m.inlet_velocity = pump ? pump->speed() : params.inlet_velocity;
     m.step = sys.step(params.dt);
+    if (pump) pump->update(fluid, params.dt);  // the operating point for the next step
     m.time = m.step.time;
     const auto& st = parts.store();
     host.resize(static_cast<std::size_t>(st.size()));
@@ -237,7 +255,8 @@ FilterCaseResult run_filter_case(const FilterCaseParams& params,
                                     m.step.max_alpha,
                                     double(m.step.capped_cells),
                                     double(m.step.substeps),
-                                    m.step.balance_error};
+                                    m.step.balance_error,
+                                    m.inlet_velocity};
       for (std::size_t k = 0; k < row.size(); ++k) series->set(k, row[k]);
       series->end_row();
     }

@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "coupling/deposit_monitor.hpp"
 #include "coupling/injection.hpp"
 #include "fluid/fluid_params.hpp"
+#include "fluid/pump_curve_inlet.hpp"
 #include "particles/particle_system_config.hpp"
 
 namespace frazil::coupling {
@@ -32,7 +34,12 @@ struct FilterCaseParams {
   Real length = 0.10, height = 0.025, filter_x = 0.05;
   Index nx = 100, ny = 25;  // 1 mm cells, larger than the particles (paper)
   // --- fluid ---------------------------------------------------------------------------------
-  Real inlet_velocity = 0.1;                   // m/s, uniform
+  Real inlet_velocity = 0.1;  // m/s, uniform (pump curve: the initial one)
+  // Inlet: fixed uniform velocity (default) or a pump curve, whose operating point against the
+  // current pressure drop sets the uniform velocity each step (fluid/pump_curve_inlet.hpp), so
+  // the flow rate drops as the filter clogs. Q is per unit depth (m^2/s).
+  std::optional<fluid::PumpCurve> pump_curve;  // set: pump-curve inlet
+  Real pump_relaxation = 0.5;                  // under-relaxation of the operating point, (0, 1]
   fluid::FluidParams fluid = default_fluid();  // density 850, viscosity 1e-3, transient SIMPLE
   // --- particles -----------------------------------------------------------------------------
   InjectionParams injection = default_injection();
@@ -62,6 +69,7 @@ struct FilterMonitors {
   Real pressure_drop = 0;       // inlet mean p - outlet mean p, Pa
   Real pressure_drop_zone = 0;  // jump across the filter faces, Pa
   Real flow_rate = 0;           // outlet, m^2/s (per unit depth)
+  Real inlet_velocity = 0;      // uniform inlet speed used in this step, m/s
   Index injected = 0, in_domain = 0, captured = 0, escaped = 0;
   DepositStats deposit;
   CoupledStepReport step;
