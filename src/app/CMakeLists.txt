@@ -17,6 +17,8 @@ add_library(frazil_app_lib
   runner_registry.cpp
   runners.cpp
   runners/filter.cpp
+  runners/fluid_case.cpp
+  runners/fluid_kinds.cpp
   runners/snapshot_output.cpp
   cli.cpp
   commands/common.cpp

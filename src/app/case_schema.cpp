@@ -30,6 +30,8 @@ void declare_output(config::Schema& schema);
 void declare_physics(config::Schema& schema);
 void declare_mesh(config::Schema& schema);
 void declare_fluid(config::Schema& schema);
+void declare_inlet(config::Schema& schema);
+void declare_boundary(config::Schema& schema);
 void declare_particles(config::Schema& schema);
 void declare_injection(config::Schema& schema);
 void declare_coupling(config::Schema& schema);
@@ -45,6 +47,8 @@ config::Schema build_case_schema() {
            &schema::declare_physics,
            &schema::declare_mesh,
            &schema::declare_fluid,
+           &schema::declare_inlet,
+           &schema::declare_boundary,
            &schema::declare_particles,
            &schema::declare_injection,
            &schema::declare_coupling,

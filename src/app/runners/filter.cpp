@@ -1,10 +1,11 @@
 // case.kind = "filter": the paper's filter-clogging case (src/coupling/filter_case.hpp), the
-// job `make demo` runs. Reads [mesh], [fluid], [particles], [injection], [coupling] into
+// job `make demo` runs. Reads [mesh], [fluid], [inlet], [particles], [injection], [coupling] into
 // coupling::FilterCaseParams, runs it with a progress bar, writes VTK at every
 // `output.every_steps` steps and at the figure times, the figure data at the figure times,
 // and draws the figures at the end (render/run_figures.hpp).
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <spdlog/spdlog.h>
 
@@ -13,6 +14,7 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "coupling/filter_case.hpp"
+#include "fluid/pump_curve_inlet.hpp"
 #include "particles/contact/solver.hpp"
 #include "particles/forces/body_forces.hpp"
 #include "particles/forces/drag_law.hpp"
@@ -25,6 +27,50 @@ namespace {
 long step_count(const TimeSettings& time) {
   if (time.steps) return static_cast<long>(*time.steps);
   return std::max(1L, std::lround(*time.end_time / time.dt));
+}
+
+// [inlet]: kind = "pump_curve" needs exactly one curve: (pump_dp0, pump_q0) or the table.
+void read_inlet(const config::ResolvedConfig& cfg, coupling::FilterCaseParams& p) {
+  const bool quadratic = cfg.has("inlet.pump_dp0") || cfg.has("inlet.pump_q0");
+  const bool table = cfg.has("inlet.pump_table_q") || cfg.has("inlet.pump_table_dp");
+  if (cfg.get_string("inlet.kind") != "pump_curve") {
+    for (const char* key :
+         {"inlet.pump_dp0", "inlet.pump_q0", "inlet.pump_table_q", "inlet.pump_table_dp"})
+      if (cfg.has(key)) throw cfg.error_at(key, "is used only with inlet.kind = \"pump_curve\"");
+    return;
+  }
+  if (quadratic == table)
+    throw cfg.error_at("inlet.kind",
+                       "a pump curve needs either pump_dp0 and pump_q0 (quadratic) or "
+                       "pump_table_q and pump_table_dp (table), not both and not neither");
+  if (quadratic) {
+    for (const char* key : {"inlet.pump_dp0", "inlet.pump_q0"})
+      if (!cfg.has(key))
+        throw cfg.error_at("inlet.kind", std::string("the quadratic pump curve needs ") + key);
+    p.pump_curve =
+        fluid::PumpCurve::quadratic(cfg.get_real("inlet.pump_dp0"), cfg.get_real("inlet.pump_q0"));
+  } else {
+    for (const char* key : {"inlet.pump_table_q", "inlet.pump_table_dp"})
+      if (!cfg.has(key))
+        throw cfg.error_at("inlet.kind", std::string("the pump table needs ") + key);
+    const auto& q = cfg.get_real_array("inlet.pump_table_q");
+    const auto& dp = cfg.get_real_array("inlet.pump_table_dp");
+    if (const auto problem = fluid::check_pump_table(q, dp))
+      throw cfg.error_at(problem->array == fluid::PumpTableProblem::Array::flow_rate
+                             ? "inlet.pump_table_q"
+                             : "inlet.pump_table_dp",
+                         problem->message);
+    p.pump_curve = fluid::PumpCurve::table(q, dp);
+  }
+  p.pump_relaxation = cfg.get_real("inlet.pump_relaxation");
+  const Real q_start = p.inlet_velocity * p.height;
+  if (q_start > p.pump_curve->max_flow_rate())
+    throw cfg.error_at("fluid.inlet_velocity",
+                       fmt::format("the initial flow rate fluid.inlet_velocity * mesh.height = {} "
+                                   "m^2/s exceeds the pump's free delivery {} m^2/s; allowed: "
+                                   "fluid.inlet_velocity <= {} m/s",
+                                   q_start, p.pump_curve->max_flow_rate(),
+                                   p.pump_curve->max_flow_rate() / p.height));
 }
 
 coupling::FilterCaseParams read_filter_params(const config::ResolvedConfig& cfg,
@@ -41,12 +87,17 @@ coupling::FilterCaseParams read_filter_params(const config::ResolvedConfig& cfg,
 
   if (cfg.get_string("coupling.mode") == "paper") p.use_paper_mode();
   p.inlet_velocity = cfg.get_real("fluid.inlet_velocity");
+  read_inlet(cfg, p);
   p.fluid.density = cfg.get_real("fluid.density");
   p.fluid.viscosity = cfg.get_real("fluid.viscosity");
   p.fluid.max_outer_iterations = static_cast<int>(cfg.get_int("fluid.max_outer_iterations"));
   p.fluid.outer_tolerance = cfg.get_real("fluid.outer_tolerance");
   p.fluid.relax_velocity = cfg.get_real("fluid.relax_velocity");
   p.fluid.relax_pressure = cfg.get_real("fluid.relax_pressure");
+  p.fluid.algorithm = cfg.get_string("fluid.algorithm");
+  p.fluid.time_scheme = cfg.get_string("fluid.time_scheme");
+  if (cfg.get_bool("fluid.steady"))
+    throw cfg.error_at("fluid.steady", "the filter case is transient: must be false");
 
   // The paper mode fixes its own drag law; a drag key set explicitly still wins.
   if (cfg.get_string("coupling.mode") != "paper" ||
@@ -90,6 +141,13 @@ bool is_figure_time(const RunSettings& run, Real t) {
                      [&](Real f) { return std::abs(f - t) <= 0.5 * run.time.dt; });
 }
 
+// Adds a phase's total time and its real number of calls (PhaseTimers::add counts one call per
+// add, so the remaining calls are added with zero seconds: the total stays exact).
+void add_phase_total(PhaseTimers& timers, const PhaseTime& phase) {
+  timers.add(phase.name, phase.seconds);
+  for (long k = 1; k < phase.calls; ++k) timers.add(phase.name, 0.0);
+}
+
 }  // namespace
 
 void run_filter(RunContext& context) {
@@ -103,7 +161,12 @@ void run_filter(RunContext& context) {
   long warnings = 0;
   coupling::FilterCallbacks callbacks;
   const Real end_time = static_cast<Real>(params.steps) * params.dt;
+  // The end of the run is always a snapshot; when it coincides with one already written (the
+  // last figure time or a VTK step) it is skipped, so each time has one .pvd entry.
+  std::optional<Real> last_written;
   callbacks.on_snapshot = [&](const coupling::FilterSnapshot& s) {
+    if (last_written && std::abs(s.time - *last_written) <= 0.5 * params.dt) return;
+    last_written = s.time;
     const bool last = std::abs(s.time - end_time) <= 0.5 * params.dt;
     if (run.output.vtk) output.write_vtk(s);
     if (run.output.figures && (is_figure_time(run, s.time) || last)) output.write_figure_data(s);
@@ -119,7 +182,7 @@ void run_filter(RunContext& context) {
   const coupling::FilterCaseResult result =
       coupling::run_filter_case(params, context.results, callbacks);
   progress.finish();
-  for (const PhaseTime& phase : result.phases) context.timers.add(phase.name, phase.seconds);
+  for (const PhaseTime& phase : result.phases) add_phase_total(context.timers, phase);
 
   spdlog::info(
       "filter case: {} steps, pressure drop {:.4g} Pa, {} injected, {} captured, "

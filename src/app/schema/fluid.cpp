@@ -7,7 +7,10 @@ namespace frazil::app::schema {
 
 void declare_fluid(config::Schema& schema) {
   auto s = schema.section("fluid", "Carrier liquid (jet fuel) and its solver settings.");
-  s.real("inlet_velocity", "m/s").positive().default_value(0.1).doc("Uniform inlet velocity.");
+  s.real("inlet_velocity", "m/s")
+      .positive()
+      .default_value(0.1)
+      .doc("Uniform inlet velocity (with `inlet.kind = \"pump_curve\"`: the initial one).");
   s.real("density", "kg/m^3").positive().default_value(850.0).doc("Fuel density.");
   s.real("viscosity", "Pa s").positive().default_value(1e-3).doc("Fuel dynamic viscosity.");
   s.integer("max_outer_iterations")
@@ -23,6 +26,19 @@ void declare_fluid(config::Schema& schema) {
       .max(1.0)
       .default_value(0.8)
       .doc("Implicit under-relaxation of the momentum equation.");
+  s.boolean("steady").default_value(false).doc(
+      "Fluid-only kinds: solve the steady equations (SIMPLE, up to max_steady_iterations) "
+      "instead of stepping in time; [time] is then not used.");
+  s.integer("max_steady_iterations")
+      .positive()
+      .default_value(5000)
+      .doc("Steady SIMPLE iterations, at most (fluid.steady = true).");
+  s.enumeration("algorithm", {"simple", "piso"})
+      .default_value("simple")
+      .doc("Pressure-velocity coupling of a time step: transient SIMPLE or PISO.");
+  s.enumeration("time_scheme", {"bdf1", "bdf2"})
+      .default_value("bdf1")
+      .doc("Time discretisation: backward Euler (bdf1) or second-order backward (bdf2).");
   s.real("relax_pressure", "-")
       .greater_than(0.0)
       .max(1.0)

@@ -3,7 +3,13 @@ frazil_add_test(NAME test_app_cases LABEL unit
   LIBS frazil_app_lib)
 frazil_add_test(NAME test_app_cli LABEL unit
   SOURCES test_cli_exit_codes.cpp test_run_command.cpp test_mesh_plot_commands.cpp
+          test_filter_runner.cpp
   LIBS frazil_app_lib)
 # The CLI tests also run the built executable, as a user would.
 add_dependencies(test_app_cli frazil)
 target_compile_definitions(test_app_cli PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
+frazil_add_test(NAME test_app_fluid_runners LABEL unit
+  SOURCES test_fluid_runners.cpp
+  LIBS frazil_app_lib)
+add_dependencies(test_app_fluid_runners frazil)
+target_compile_definitions(test_app_fluid_runners PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")

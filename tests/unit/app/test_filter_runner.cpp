@@ -1,0 +1,168 @@
+// The filter runner (src/app/runners/filter.cpp) end to end on a tiny channel: one .pvd entry
+// per snapshot time (the end of the run is not written twice when it is also a figure time),
+// the real call counts in the phase table, the [inlet] pump-curve keys (the flow rate that
+// series.csv reports is the inlet's actual flow) and their errors naming the key.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <regex>
+#include <set>
+
+#include "cli_harness.hpp"
+#include "core/series_writer.hpp"
+
+namespace frazil::app {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_in_process;
+using testing::slurp;
+
+const std::string kCase = std::string(FRAZIL_SOURCE_DIR) + "/cases/filter2d/case.toml";
+
+// 2 cm x 1 cm, 20 x 10 cells, `steps` steps of 1 ms.
+std::vector<std::string> tiny_run(const fs::path& out, int steps, std::vector<std::string> extra) {
+  std::vector<std::string> args{"run",   kCase,
+                                "--out", out.string(),
+                                "--set", "mesh.length=0.02",
+                                "--set", "mesh.height=0.01",
+                                "--set", "mesh.filter_x=0.01",
+                                "--set", "mesh.nx=20",
+                                "--set", "mesh.ny=10",
+                                "--set", "time.steps=" + std::to_string(steps)};
+  for (auto& e : extra) {
+    args.push_back("--set");
+    args.push_back(std::move(e));
+  }
+  return args;
+}
+
+std::vector<double> pvd_times(const fs::path& pvd) {
+  const std::string text = slurp(pvd);
+  std::vector<double> times;
+  const std::regex re("timestep=\"([^\"]+)\"");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator();
+       ++it)
+    times.push_back(std::stod((*it)[1].str()));
+  return times;
+}
+
+// Column `name` of a CSV file written by SeriesWriter.
+std::vector<double> column(const fs::path& csv, const std::string& name) {
+  std::istringstream in(slurp(csv));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream hs(line);
+  for (std::string h; std::getline(hs, h, ',');) header.push_back(h);
+  const auto k =
+      static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  EXPECT_LT(k, header.size()) << name << " not in " << line;
+  std::vector<double> values;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (std::size_t i = 0; i <= k && std::getline(row, cell, ','); ++i) {
+    }
+    values.push_back(std::stod(cell));
+  }
+  return values;
+}
+
+class FilterRunner : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    out_ = fs::temp_directory_path() /
+           ("frazil_filter_runner_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(out_);
+  }
+  void TearDown() override { fs::remove_all(out_); }
+  fs::path out_;
+};
+
+TEST_F(FilterRunner, EndOfRunIsNotWrittenTwiceWhenItIsAFigureTime) {
+  // Snapshots every 3 steps (3, 6 ms) and figure times 2 ms and 6 ms = the end of the run.
+  const auto r = run_in_process(tiny_run(out_, 6,
+                                         {"output.every_steps=3",
+                                          "output.figure_times=[0.002, "
+                                          "0.006]"}),
+                                default_runners());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* pvd : {"fields.pvd", "particles.pvd", "contacts.pvd"}) {
+    const std::vector<double> times = pvd_times(out_ / pvd);
+    ASSERT_EQ(times.size(), 3u) << pvd << ":\n" << slurp(out_ / pvd);
+    EXPECT_NEAR(times[0], 0.002, 1e-9);
+    EXPECT_NEAR(times[1], 0.003, 1e-9);
+    EXPECT_NEAR(times[2], 0.006, 1e-9);
+  }
+  // One figure-data file per figure time.
+  int data_files = 0;
+  for (const auto& e : fs::directory_iterator(out_ / "figures" / "data"))
+    data_files += e.is_regular_file();
+  EXPECT_EQ(data_files, 2);
+}
+
+TEST_F(FilterRunner, PhaseTableShowsTheRealCallCounts) {
+  const auto r = run_in_process(tiny_run(out_, 5, {"output.vtk=false", "output.figures=false"}),
+                                default_runners());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string log = slurp(out_ / "log.txt");
+  const std::size_t row = log.find("\nfluid solve ");
+  ASSERT_NE(row, std::string::npos) << log;
+  std::istringstream summary(log.substr(row + std::string("\nfluid solve ").size()));
+  long calls = 0;
+  summary >> calls;
+  EXPECT_EQ(calls, 5) << log;  // one fluid solve per coupled step
+}
+
+TEST_F(FilterRunner, PumpCurveInletReportsTheActualFlowRate) {
+  // A pump that can push the initial 0.1 m/s (Q = 1e-3 m^2/s) only against no resistance:
+  // the clean channel's pressure drop already lowers the flow below the initial one.
+  const auto r =
+      run_in_process(tiny_run(out_, 20,
+                              {"inlet.kind=\"pump_curve\"", "inlet.pump_dp0=0.5",
+                               "inlet.pump_q0=1e-3", "output.vtk=false", "output.figures=false"}),
+                     default_runners());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto q = column(out_ / "series.csv", "flow_rate");
+  const auto u = column(out_ / "series.csv", "inlet_velocity");
+  ASSERT_EQ(q.size(), 20u);
+  ASSERT_EQ(u.size(), 20u);
+  for (std::size_t n = 0; n < q.size(); ++n)
+    EXPECT_NEAR(q[n], u[n] * 0.01, 1e-6 * 1e-3) << "step " << n;  // outlet flow = inlet U H
+  EXPECT_LT(q.back(), 0.999e-3);                                  // the pump curve lowered the flow
+  EXPECT_GT(q.back(), 0.0);
+}
+
+TEST_F(FilterRunner, BadPumpCurveKeysNameTheKey) {
+  auto r =
+      run_in_process(tiny_run(out_, 2,
+                              {"inlet.kind=\"pump_curve\"", "inlet.pump_table_q=[0.0, 1e-3, 2e-3]",
+                               "inlet.pump_table_dp=[10.0, 12.0, 0.0]"}),
+                     default_runners());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("inlet.pump_table_dp"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("decreasing"), std::string::npos) << r.err;
+
+  r = run_in_process(tiny_run(out_, 2, {"inlet.kind=\"pump_curve\"", "inlet.pump_dp0=10.0"}),
+                     default_runners());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("pump_q0"), std::string::npos) << r.err;
+
+  r = run_in_process(tiny_run(out_, 2, {"inlet.pump_dp0=10.0"}), default_runners());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("inlet.pump_dp0"), std::string::npos) << r.err;
+
+  // Initial flow 0.1 m/s * 0.01 m = 1e-3 m^2/s above the free delivery 5e-4 m^2/s.
+  r = run_in_process(
+      tiny_run(out_, 2, {"inlet.kind=\"pump_curve\"", "inlet.pump_dp0=10.0", "inlet.pump_q0=5e-4"}),
+      default_runners());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("fluid.inlet_velocity"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("free delivery"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace frazil::app

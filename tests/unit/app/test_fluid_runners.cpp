@@ -1,0 +1,121 @@
+// The fluid-only case kinds (src/app/runners/fluid_kinds.cpp) run from their case files on tiny
+// meshes (--set): every case file passes `frazil check`; a run writes series.csv (residuals),
+// fields.pvd with velocity and pressure, the velocity-magnitude figure (2D), and the error
+// against the exact solution: zero for Poiseuille (references.md §4), falling at second order
+// on refinement for Kovasznay (references.md §2).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+
+#include "cli_harness.hpp"
+
+namespace frazil::app {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::run_in_process;
+using testing::slurp;
+
+const std::string kCases = std::string(FRAZIL_SOURCE_DIR) + "/cases/";
+
+class FluidRunners : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    out_ = fs::temp_directory_path() /
+           ("frazil_fluid_runner_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(out_);
+  }
+  void TearDown() override { fs::remove_all(out_); }
+
+  testing::CliResult run(const std::string& name, const fs::path& out,
+                         const std::vector<std::string>& sets) {
+    std::vector<std::string> args{"run", kCases + name + "/case.toml", "--out", out.string()};
+    for (const auto& s : sets) {
+      args.push_back("--set");
+      args.push_back(s);
+    }
+    return run_in_process(args, default_runners());
+  }
+  // The velocity L2 error the run logged.
+  static double logged_velocity_error(const fs::path& out) {
+    const std::string log = slurp(out / "log.txt");
+    std::smatch m;
+    EXPECT_TRUE(std::regex_search(log, m, std::regex("velocity L2 ([0-9.eE+-]+) m/s"))) << log;
+    return m.empty() ? NAN : std::stod(m[1].str());
+  }
+  fs::path out_;
+};
+
+TEST_F(FluidRunners, EveryCaseFilePassesCheck) {
+  for (const char* name : {"cavity", "poiseuille", "kovasznay", "channel3d", "filter2d"}) {
+    const auto r = run_in_process({"check", kCases + name + "/case.toml"}, default_runners());
+    EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+  }
+}
+
+// Plane Poiseuille flow is reproduced exactly at the cell centroids by the linear
+// reconstruction (the error is the steady solve's tolerance, 1e-9), on a coarse and a finer mesh.
+TEST_F(FluidRunners, PoiseuilleWritesResultsAndIsExact) {
+  const auto a = run("poiseuille", out_ / "a", {"mesh.nx=8", "mesh.ny=4"});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const auto b = run("poiseuille", out_ / "b", {"mesh.nx=16", "mesh.ny=8"});
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const fs::path& o = out_ / "b";
+  const std::string series = slurp(o / "series.csv");
+  EXPECT_EQ(series.rfind("iteration,residual_u,residual_v,residual_w,residual_continuity", 0), 0u)
+      << series.substr(0, 200);
+  EXPECT_GT(std::count(series.begin(), series.end(), '\n'), 2);
+  EXPECT_NE(slurp(o / "fields.pvd").find("fields/fields_00000.vtu"), std::string::npos);
+  const std::string vtu = slurp(o / "fields" / "fields_00000.vtu");
+  for (const char* array : {"\"velocity\"", "\"pressure\"", "\"velocity_error\""})
+    EXPECT_NE(vtu.find(std::string("Name=") + array), std::string::npos) << array;
+  bool speed_figure = false;
+  for (const auto& e : fs::directory_iterator(o / "figures"))
+    speed_figure |= e.path().filename().string().rfind("velocity_magnitude", 0) == 0;
+  EXPECT_TRUE(speed_figure);
+  // U_mean = 1 m/s: the logged L2 error is relative to it.
+  EXPECT_LT(logged_velocity_error(out_ / "a"), 1e-6);
+  EXPECT_LT(logged_velocity_error(o), 1e-6);
+}
+
+TEST_F(FluidRunners, KovasznayErrorFallsAtSecondOrder) {
+  const auto a = run("kovasznay", out_ / "a", {"mesh.nx=12", "mesh.ny=16", "output.figures=false"});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const auto b = run("kovasznay", out_ / "b", {"mesh.nx=24", "mesh.ny=32", "output.figures=false"});
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const double ea = logged_velocity_error(out_ / "a"), eb = logged_velocity_error(out_ / "b");
+  EXPECT_GE(std::log2(ea / eb), 1.5) << ea << " -> " << eb;
+  EXPECT_NE(slurp(out_ / "b" / "log.txt").find("pressure L2"), std::string::npos);
+}
+
+TEST_F(FluidRunners, CavityComparesWithGhia) {
+  const auto r = run("cavity", out_, {"mesh.nx=16", "mesh.ny=16", "fluid.outer_tolerance=1e-5"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(slurp(out_ / "log.txt").find("against Ghia et al. (1982): max |u - u_Ghia| ="),
+            std::string::npos);
+}
+
+TEST_F(FluidRunners, Channel3dStepsInTime) {
+  const auto r =
+      run("channel3d", out_,
+          {"mesh.nx=6", "mesh.ny=4", "mesh.nz=4", "time.steps=4", "output.every_steps=2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string series = slurp(out_ / "series.csv");
+  EXPECT_EQ(std::count(series.begin(), series.end(), '\n'), 5) << series;  // header + 4 steps
+  EXPECT_EQ(series.rfind("time,pressure_drop,flow_rate,outer_iterations", 0), 0u);
+  const std::string pvd = slurp(out_ / "fields.pvd");
+  EXPECT_NE(pvd.find("fields_00001.vtu"), std::string::npos) << pvd;  // steps 2 and 4
+  EXPECT_EQ(pvd.find("fields_00002.vtu"), std::string::npos) << pvd;
+}
+
+TEST_F(FluidRunners, SteadyNotConvergedIsARunFailure) {
+  const auto r =
+      run("poiseuille", out_, {"mesh.nx=8", "mesh.ny=4", "fluid.max_steady_iterations=2"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("fluid.max_steady_iterations"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace frazil::app
