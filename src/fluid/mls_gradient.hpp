@@ -11,7 +11,10 @@
 // volume pressure force (1/V) closed-surface integral of p n: exact for polynomials of degree
 // <= p, and O(h^(p+1)) on smooth meshes for smooth fields — whereas a point gradient at the
 // centroid differs from the cell average by O(h^2) and would cap the momentum balance at second
-// order. Implements GradientOperator, so it replaces the least-squares gradient of the solver
+// order. Fixed-value faces get one value per face (apply's boundary_values), used at all their
+// Gauss points and MLS nodes: exact for a constant value along the face (pressure outlets);
+// a varying Dirichlet pressure is reproduced to the midpoint rule only. Implements
+// GradientOperator, so it replaces the least-squares gradient of the solver
 // for p >= 2 (fluid_solver.cpp, ensure_operators).
 
 #include <span>

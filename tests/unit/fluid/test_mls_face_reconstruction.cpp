@@ -5,7 +5,10 @@
 // quads, split and jittered triangles, 3D hexahedra and Kuhn tetrahedra, p = 1..3, with and
 // without Dirichlet boundary nodes. The cell averages come from quadratures written here
 // (independent of the module's moment computation). A polynomial of degree p + 1 is not
-// reproduced (the check is not vacuous).
+// reproduced (the check is not vacuous). Built on it: the face-integral pressure gradient
+// (mls_gradient.hpp) gives the exact cell average of the gradient of such a polynomial, and the
+// face mass-flux correction (mls_flux_correction.hpp) turns linearly interpolated fluxes into the
+// exact face integrals rho int u.n dS.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +18,8 @@
 #include "convergence_fit.hpp"
 #include "core/error.hpp"
 #include "fluid/mls_face_reconstruction.hpp"
+#include "fluid/mls_flux_correction.hpp"
+#include "fluid/mls_gradient.hpp"
 
 namespace frazil::fluid {
 namespace {
@@ -215,6 +220,101 @@ TEST(MlsFaceReconstruction, RejectsBadInput) {
   EXPECT_THROW(MlsFaceReconstruction(m, opt, mask), InputError);
   opt.degree = 2;
   EXPECT_THROW(MlsFaceReconstruction(m, opt, std::vector<unsigned char>(3, 0)), InputError);
+}
+
+TEST(MlsFaceIntegralGradient, ExactCellAverageOfTheGradient) {
+  const mesh::Mesh m = mesh::testing::jittered(
+      mesh::make_channel_2d({1.0, 1.0, 10, 10, 1.0, false, std::nullopt}), 0.025, 5);
+  const Index ni = m.n_internal_faces();
+  for (const int p : {2, 3}) {
+    for (const unsigned char dirichlet : {0, 1}) {
+      // Fixed-value faces carry one (centroid) value per face, also at their Gauss-point MLS
+      // nodes: exact for a constant boundary value only (mls_gradient.hpp); free faces use the
+      // degree-p one-sided polynomial.
+      const Poly f{dirichlet ? 0 : p};
+      const std::vector<unsigned char> mask(static_cast<std::size_t>(m.n_boundary_faces()),
+                                            dirichlet);
+      MlsReconstructionOptions opt;
+      opt.degree = p;
+      const MlsFaceIntegralGradient op(m, opt, mask);
+      std::vector<Real> cells(static_cast<std::size_t>(m.n_cells()));
+      for (Index c = 0; c < m.n_cells(); ++c) cells[c] = testing::cell_average(m, c, f);
+      std::vector<Real> bnd(static_cast<std::size_t>(m.n_boundary_faces()));
+      for (Index fc = ni; fc < m.n_faces(); ++fc) bnd[fc - ni] = f(m.face_centroid(fc));
+      std::vector<Vec3> grad(static_cast<std::size_t>(m.n_cells()));
+      op.apply(cells, bnd, grad);
+      for (Index c = 0; c < m.n_cells(); ++c) {
+        for (int k = 0; k < 2; ++k) {
+          const Real exact =
+              testing::cell_average(m, c, [&](const Vec3& x) { return f.eval(x, k); });
+          EXPECT_NEAR(grad[c][k], exact, 1e-9 * std::max(1.0, std::abs(exact)))
+              << "p " << p << " cell " << c << " k " << k;
+        }
+      }
+    }
+  }
+  // Not vacuous: a cubic is not differentiated exactly at p = 2.
+  const Poly cubic{3};
+  MlsReconstructionOptions opt;
+  opt.degree = 2;
+  const MlsFaceIntegralGradient op(
+      m, opt, std::vector<unsigned char>(static_cast<std::size_t>(m.n_boundary_faces()), 0));
+  std::vector<Real> cells(static_cast<std::size_t>(m.n_cells()));
+  for (Index c = 0; c < m.n_cells(); ++c) cells[c] = testing::cell_average(m, c, cubic);
+  std::vector<Vec3> grad(static_cast<std::size_t>(m.n_cells()));
+  op.apply(cells, std::vector<Real>(static_cast<std::size_t>(m.n_boundary_faces()), 0.0), grad);
+  Real worst = 0.0;
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    const Real exact = testing::cell_average(m, c, [&](const Vec3& x) { return cubic.eval(x, 0); });
+    worst = std::max(worst, std::abs(grad[c][0] - exact));
+  }
+  EXPECT_GT(worst, 1e-6);
+}
+
+TEST(MlsFluxCorrection, LinearFluxesBecomeExactFaceIntegrals) {
+  const mesh::Mesh m = mesh::make_channel_2d({1.0, 1.0, 9, 8, 1.3, false, std::nullopt});
+  const FvGeometry geom = build_fv_geometry(m);
+  const Index ni = m.n_internal_faces();
+  const Real rho = 1.7;
+  for (const int p : {2, 3}) {
+    // u = (f, g) with polynomials of degree p; the cell field is their exact cell averages.
+    const Poly fx{p};
+    auto fy = [&](const Vec3& x) { return 0.5 * fx(Vec3(x.y(), x.x(), 0.0)) - 0.2; };
+    auto uex = [&](const Vec3& x) { return Vec3(fx(x), fy(x), 0.0); };
+    VectorField h(m.n_cells());
+    for (Index c = 0; c < m.n_cells(); ++c) {
+      h[0][c] = testing::cell_average(m, c, fx);
+      h[1][c] = testing::cell_average(m, c, fy);
+    }
+    BoundaryConditions bcs(m);
+    for (const auto& patch : m.patches()) {
+      bcs.set(patch.name, PatchBc::velocity_inlet([&](const Vec3& x, Real) { return uex(x); }));
+    }
+    const BoundaryFaceData bd = evaluate_boundary(m, bcs, 0.0);
+    std::vector<Real> flux(static_cast<std::size_t>(m.n_faces()));
+    for (Index f = 0; f < m.n_faces(); ++f) {
+      const Vec3 uf = f < ni ? Vec3(geom.weight[f] * h.at(m.owner(f)) +
+                                    (1.0 - geom.weight[f]) * h.at(m.neighbour(f)))
+                             : bd.velocity[f - ni];
+      flux[f] = rho * uf.dot(m.face_area_vector(f));
+    }
+    MlsReconstructionOptions opt;
+    opt.degree = p;
+    const MlsFluxCorrection corr(m, opt);
+    corr.apply(m, geom, rho, h, bd, &bcs, 0.0, flux);
+    // Exact face integral by 3-point Gauss-Legendre along the edge (degree 5).
+    const Real gl[3][2] = {{0.5 - 0.5 * std::sqrt(0.6), 5.0 / 18},
+                           {0.5, 8.0 / 18},
+                           {0.5 + 0.5 * std::sqrt(0.6), 5.0 / 18}};
+    for (Index f = 0; f < m.n_faces(); ++f) {
+      const auto fp = m.face_points(f);
+      const Vec3 a = m.points()[fp[0]], b = m.points()[fp[1]];
+      Real exact = 0.0;
+      for (const auto& q : gl)
+        exact += q[1] * rho * uex(a + q[0] * (b - a)).dot(m.face_area_vector(f));
+      EXPECT_NEAR(flux[f], exact, 1e-10) << "p " << p << " face " << f;
+    }
+  }
 }
 
 }  // namespace
