@@ -1,16 +1,94 @@
 #include "fluid/gradient.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "core/error.hpp"
 
 namespace frazil::fluid {
 
+namespace {
+
+using MatX = Eigen::MatrixXd;
+
+// Quadratic monomials r_a r_b (a <= b) of the first `dim` coordinates.
+int n_quadratic(int dim) {
+  return dim * (dim + 1) / 2;
+}
+void quadratic_terms(const Vec3& r, int dim, Real* out) {
+  int k = 0;
+  for (int a = 0; a < dim; ++a) {
+    for (int b = a; b < dim; ++b) out[k++] = r[a] * r[b];
+  }
+}
+
+// Linear fit: coefficients ginv r_j w_j (empty on a degenerate stencil).
+bool linear_coefficients(const std::vector<Vec3>& r, int dim, std::vector<Vec3>& coeff) {
+  Mat3 g = Mat3::Zero();
+  for (const Vec3& rj : r) g += (rj * rj.transpose()) / rj.squaredNorm();
+  if (dim == 2) g(2, 2) = 1.0;
+  Eigen::FullPivLU<Mat3> lu(g);
+  if (lu.rank() < 3) return false;
+  const Mat3 ginv = lu.inverse();
+  coeff.clear();
+  for (const Vec3& rj : r) coeff.push_back(ginv * rj / rj.squaredNorm());
+  return true;
+}
+
+// Largest response of the linear fit to a quadratic field, relative to h: 0 on a symmetric
+// stencil (interior uniform quads), O(1) on one-sided or skewed stencils.
+Real quadratic_defect(const std::vector<Vec3>& r, const std::vector<Vec3>& coeff, int dim, Real h) {
+  Real worst = 0.0;
+  std::array<Real, 6> q{};
+  for (int k = 0; k < n_quadratic(dim); ++k) {
+    Vec3 gk = Vec3::Zero();
+    for (std::size_t j = 0; j < r.size(); ++j) {
+      quadratic_terms(r[j], dim, q.data());
+      gk += coeff[j] * q[static_cast<std::size_t>(k)];
+    }
+    worst = std::max(worst, gk.norm() / h);
+  }
+  return worst;
+}
+
+// Quadratic fit: weighted least squares for (grad, Hessian monomials), w_j = 1/|r_j|^2, columns
+// scaled by h for conditioning. Returns false when the stencil cannot carry a quadratic.
+bool quadratic_coefficients(const std::vector<Vec3>& r, int dim, Real h, std::vector<Vec3>& coeff) {
+  const int nq = n_quadratic(dim);
+  const int nu = dim + nq;
+  const auto m = static_cast<Eigen::Index>(r.size());
+  if (m < nu + 1) return false;
+  MatX a(m, nu);
+  std::array<Real, 6> q{};
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const Vec3& rj = r[static_cast<std::size_t>(j)];
+    const Real sw = 1.0 / rj.norm() * h;  // sqrt(w) scaled to O(1)
+    for (int d = 0; d < dim; ++d) a(j, d) = sw * rj[d] / h;
+    quadratic_terms(rj, dim, q.data());
+    for (int k = 0; k < nq; ++k) a(j, dim + k) = sw * q[static_cast<std::size_t>(k)] / (h * h);
+  }
+  Eigen::ColPivHouseholderQR<MatX> qr(a);
+  qr.setThreshold(1e-10);
+  if (qr.rank() < nu) return false;
+  // Pseudo-inverse rows of the gradient unknowns: x = (A^T A)^-1 A^T b.
+  const MatX pinv = qr.solve(MatX::Identity(m, m));
+  coeff.assign(r.size(), Vec3::Zero());
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const Real sw = 1.0 / r[static_cast<std::size_t>(j)].norm() * h;
+    for (int d = 0; d < dim; ++d) coeff[static_cast<std::size_t>(j)][d] = pinv(d, j) * sw / h;
+  }
+  return true;
+}
+
+}  // namespace
+
 LeastSquaresGradient::LeastSquaresGradient(const mesh::Mesh& mesh,
                                            const std::vector<unsigned char>& dirichlet) {
   const Index nc = mesh.n_cells();
   const Index ni = mesh.n_internal_faces();
+  const int dim = mesh.dim();
   // point -> cells
   std::vector<Index> pc_offset(static_cast<std::size_t>(mesh.n_points()) + 1, 0);
   for (Index c = 0; c < nc; ++c) {
@@ -24,42 +102,73 @@ LeastSquaresGradient::LeastSquaresGradient(const mesh::Mesh& mesh,
       for (const Index q : mesh.cell_points(c)) pc[static_cast<std::size_t>(fill[q]++)] = c;
     }
   }
-  offset_.assign(1, 0);
-  std::vector<Index> cells;
-  std::vector<Vec3> r;
-  for (Index c = 0; c < nc; ++c) {
-    cells.clear();
+  auto ring = [&](Index c, std::vector<Index>& out) {  // vertex neighbours of c (without c)
     for (const Index q : mesh.cell_points(c)) {
       for (Index k = pc_offset[q]; k < pc_offset[q + 1]; ++k) {
-        if (pc[k] != c) cells.push_back(pc[k]);
+        if (pc[k] != c) out.push_back(pc[k]);
       }
     }
-    std::sort(cells.begin(), cells.end());
-    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-    const Vec3& xc = mesh.cell_centroid(c);
-    const std::size_t first = source_.size();
-    r.clear();
-    for (const Index n : cells) {
-      source_.push_back(n);
-      r.push_back(mesh.cell_centroid(n) - xc);
-    }
+  };
+  auto unique = [](std::vector<Index>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  };
+  auto add_dirichlet_faces = [&](Index c, std::vector<Index>& faces) {
     for (const Index f : mesh.cell_faces(c)) {
-      if (f < ni || dirichlet[static_cast<std::size_t>(f - ni)] == 0) continue;
-      source_.push_back(-(f - ni) - 1);
-      r.push_back(mesh.face_centroid(f) - xc);
+      if (f >= ni && dirichlet[static_cast<std::size_t>(f - ni)] != 0) faces.push_back(f);
     }
-    Mat3 g = Mat3::Zero();
-    for (const Vec3& rj : r) g += (rj * rj.transpose()) / rj.squaredNorm();
-    if (mesh.dim() == 2) g(2, 2) = 1.0;
-    Eigen::FullPivLU<Mat3> lu(g);
-    if (lu.rank() < 3) {
+  };
+  offset_.assign(1, 0);
+  std::vector<Index> cells, faces, second;
+  std::vector<Vec3> r, coeff;
+  for (Index c = 0; c < nc; ++c) {
+    const Vec3& xc = mesh.cell_centroid(c);
+    cells.clear();
+    faces.clear();
+    ring(c, cells);
+    unique(cells);
+    add_dirichlet_faces(c, faces);
+    auto collect = [&]() {
+      r.clear();
+      for (const Index n : cells) r.push_back(mesh.cell_centroid(n) - xc);
+      for (const Index f : faces) r.push_back(mesh.face_centroid(f) - xc);
+    };
+    collect();
+    if (!linear_coefficients(r, dim, coeff)) {
       throw InputError("fluid gradient: least-squares stencil of cell " + std::to_string(c) +
                        " is degenerate (" + std::to_string(r.size()) + " points)");
     }
-    const Mat3 ginv = lu.inverse();
-    for (const Vec3& rj : r) coeff_.push_back(ginv * rj / rj.squaredNorm());
+    Real h = 0.0;
+    for (const Vec3& rj : r) h = std::max(h, rj.norm());
+    if (quadratic_defect(r, coeff, dim, h) > 1e-8) {
+      // One-sided or skewed stencil: quadratic fit over two rings (and their Dirichlet faces).
+      second = cells;
+      for (const Index n : cells) {
+        ring(n, second);
+        add_dirichlet_faces(n, faces);
+      }
+      second.erase(std::remove(second.begin(), second.end(), c), second.end());
+      unique(second);
+      unique(faces);
+      std::swap(cells, second);
+      collect();
+      std::vector<Vec3> qcoeff;
+      h = 0.0;
+      for (const Vec3& rj : r) h = std::max(h, rj.norm());
+      if (quadratic_coefficients(r, dim, h, qcoeff)) {
+        coeff = std::move(qcoeff);
+      } else {  // fall back to the linear fit on the one-ring stencil
+        std::swap(cells, second);
+        faces.clear();
+        add_dirichlet_faces(c, faces);
+        collect();
+        linear_coefficients(r, dim, coeff);
+      }
+    }
+    for (const Index n : cells) source_.push_back(n);
+    for (const Index f : faces) source_.push_back(-(f - ni) - 1);
+    coeff_.insert(coeff_.end(), coeff.begin(), coeff.end());
     offset_.push_back(static_cast<Index>(source_.size()));
-    (void)first;
   }
 }
 
@@ -79,6 +188,50 @@ void LeastSquaresGradient::apply(std::span<const Real> cell_values,
     }
     grad[c] = g;
   }
+}
+
+Vec3 boundary_face_gradient(const mesh::Mesh& mesh, const FvGeometry& geom, Index f,
+                            std::span<const Real> cell_values, std::span<const Vec3> grad,
+                            Real boundary_value) {
+  const Index P = mesh.owner(f);
+  const Index ni = mesh.n_internal_faces();
+  const int dim = mesh.dim();
+  const Vec3& xp = mesh.cell_centroid(P);
+  // Face neighbours of P and theirs (corner cells may have a single face neighbour).
+  auto face_neighbours = [&](Index c, std::vector<Index>& out) {
+    for (const Index k : mesh.cell_faces(c)) {
+      if (k < ni) out.push_back(mesh.owner(k) == c ? mesh.neighbour(k) : mesh.owner(k));
+    }
+  };
+  std::vector<Index> near;
+  face_neighbours(P, near);
+  const std::size_t first = near.size();
+  for (std::size_t k = 0; k < first; ++k) face_neighbours(near[k], near);
+  std::sort(near.begin(), near.end());
+  near.erase(std::unique(near.begin(), near.end()), near.end());
+  Mat3 rr = Mat3::Zero(), gr = Mat3::Zero();
+  int n = 0;
+  for (const Index N : near) {
+    if (N == P) continue;
+    const Vec3 r = mesh.cell_centroid(N) - xp;
+    const Real w = 1.0 / r.squaredNorm();
+    rr += w * r * r.transpose();
+    gr += w * (grad[N] - grad[P]) * r.transpose();
+    ++n;
+  }
+  Mat3 hess = Mat3::Zero();  // first-order Hessian estimate (enough: it multiplies O(h))
+  if (dim == 2) rr(2, 2) = 1.0;
+  Eigen::FullPivLU<Mat3> lu(rr);
+  if (n >= dim && lu.rank() == 3) hess = gr * lu.inverse();
+  const Vec3 nrm = mesh.face_area_vector(f).normalized();
+  const Vec3& r = geom.r_owner[f];
+  const Real delta = r.dot(nrm);
+  const Vec3 rt = r - delta * nrm;  // x_P' = x_f - delta n is the foot of the normal line
+  const Real phi_foot = cell_values[P] + grad[P].dot(rt) + 0.5 * rt.dot(hess * rt);
+  const Vec3 g_foot = grad[P] + hess * rt;
+  const Real dn = 2.0 * (boundary_value - phi_foot) / delta - g_foot.dot(nrm);
+  const Vec3 g = grad[P] + hess * r;  // extrapolated to x_f
+  return g + nrm * (dn - g.dot(nrm));
 }
 
 }  // namespace frazil::fluid

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "fluid/fv_geometry.hpp"
 #include "mesh/mesh.hpp"
 
 namespace frazil::fluid {
@@ -41,5 +42,16 @@ class LeastSquaresGradient final : public GradientOperator {
   std::vector<Index> source_;
   std::vector<Vec3> coeff_;
 };
+
+// Gradient of a field at the centroid of boundary face f with the Dirichlet value phi_b, from its
+// owner cell P: grad_P extrapolated to x_f with a Hessian estimate (least squares of the face
+// neighbours' gradient differences), its normal derivative replaced by the quadratic one-sided
+// value 2 (phi_b - phi_P)/delta - grad_P . n (delta the wall distance). Second-order accurate
+// where grad_P is (the plain grad_P and the two-point (phi_b - phi_P)/delta are first order).
+// On skewed boundary cells phi and grad are first carried to the foot x_f - delta n of the
+// normal through x_f.
+Vec3 boundary_face_gradient(const mesh::Mesh& mesh, const FvGeometry& geom, Index f,
+                            std::span<const Real> cell_values, std::span<const Vec3> grad,
+                            Real boundary_value);
 
 }  // namespace frazil::fluid

@@ -2,10 +2,12 @@
 // observed L2 order of u, v, p against exact cell averages, fitted on the finest three meshes,
 // asserted against method.md §1.12 (degree 1: >= 1.7).
 //
-// Status (order-1 path): quads give u 1.78, v 1.96 but p 1.41 (pressure limited by the
-// first-order two-point wall/boundary treatment; see docs/validation/fluid.md); split
-// triangles diverge at nx = 24 with the default SIMPLE settings. Both known failures are kept as
-// DISABLED_ tests so they stay visible and runnable with --gtest_also_run_disabled_tests.
+// Status (order-1 path): quads give u 1.91, v 2.03, p 1.87 since the boundary treatment was
+// made second order (issue #6: quadratic least-squares gradient at one-sided stencils,
+// gradient.hpp; second-order wall gradient, boundary_face_gradient); before it p was 1.41.
+// Split triangles converge (they diverged at nx = 24 before) but stay below the gate: kept as a
+// DISABLED_ test so it stays visible and runnable with --gtest_also_run_disabled_tests; see
+// docs/validation/fluid.md.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -47,13 +49,14 @@ TEST(Kovasznay, Order1QuadsVelocitySecondOrder) {
   EXPECT_GE(ov, 1.7);
 }
 
-// Known failure: observed 1.41 (gate 1.7).
-TEST(Kovasznay, DISABLED_Order1QuadsPressureSecondOrder) {
+// Was 1.41 with the first-order boundary treatment.
+TEST(Kovasznay, Order1QuadsPressureSecondOrder) {
   const Study& s = study(false);
   EXPECT_GE(testing::fitted_order(s.h, s.p), 1.7);
 }
 
-// Known failure: SIMPLE diverges on the 24 x 32 split-triangle mesh.
+// Known failure: converges now, u 1.80 and v 1.89 pass, p 1.62 (1.29 on the finest pair); see
+// docs/validation/fluid.md.
 TEST(Kovasznay, DISABLED_Order1TrianglesSecondOrder) {
   const Study& s = study(true);
   EXPECT_GE(testing::fitted_order(s.h, s.u), 1.7);

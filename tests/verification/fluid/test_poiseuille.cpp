@@ -45,8 +45,11 @@ PoiseuilleResult run_poiseuille(Index nx, Index ny, bool triangles) {
   return out;
 }
 
-// Order 1 (linear reconstruction, two-point wall flux): not exact, but the error is small and
-// second order (references.md §4); the pressure gradient converges to 12 mu U / H^2.
+// Order 1 (linear reconstruction): with the second-order wall gradient (issue #6,
+// gradient.hpp boundary_face_gradient) the scheme is exact for the parabola at the centroids, so
+// the error against exact cell averages is their O(h^2) difference (references.md §4) and the
+// pressure gradient is 12 mu U / H^2 to solver tolerance (with the two-point wall flux it was
+// 5.1 % and 2.0 % off, converging at order 1.34).
 TEST(Poiseuille2D, Order1QuadsSmallSecondOrderError) {
   const PoiseuilleResult a = run_poiseuille(16, 8, false);
   const PoiseuilleResult b = run_poiseuille(32, 16, false);
@@ -57,8 +60,8 @@ TEST(Poiseuille2D, Order1QuadsSmallSecondOrderError) {
   EXPECT_LT(b.l2_u_error, 0.005);  // U_mean = 1
   EXPECT_GE(std::log2(a.l2_u_error / b.l2_u_error), 1.7);
   EXPECT_GE(std::log2(a.max_u_error / b.max_u_error), 1.5);
-  EXPECT_LT(b.gradient_error, 0.03);
-  EXPECT_GE(std::log2(a.gradient_error / b.gradient_error), 1.2);
+  EXPECT_LT(a.gradient_error, 1e-6);
+  EXPECT_LT(b.gradient_error, 1e-6);
 }
 
 }  // namespace
