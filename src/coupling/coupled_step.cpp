@@ -238,7 +238,7 @@ void CoupledSystem::refresh_sample_cache() {
       in.slip = (s[p].velocity - v[p]).norm();
       in.rho = density_fluid_;
       in.mu = mu_fluid_;
-      k_[p] = blended_k(in);
+      k_[p] = blended_k(in, params_.dilute_drag);
       const ViscosityForDrag vd = viscosity_for_drag(k_[p], in.diameter, in.rho, in.slip);
       if (!vd.ok) ++adapter_failures_;
       s[p].viscosity = vd.mu;

@@ -16,6 +16,17 @@ std::string_view coupling_mode_name(CouplingMode mode) {
   return mode == CouplingMode::consistent ? "consistent" : "paper";
 }
 
+DiluteDrag dilute_drag_from_name(std::string_view name) {
+  if (name == "wen_yu") return DiluteDrag::wen_yu;
+  if (name == "di_felice") return DiluteDrag::di_felice;
+  throw InputError("unknown dilute drag closure '" + std::string(name) +
+                   "'; valid: wen_yu, di_felice");
+}
+
+std::string_view dilute_drag_name(DiluteDrag d) {
+  return d == DiluteDrag::di_felice ? "di_felice" : "wen_yu";
+}
+
 void CouplingParams::validate() const {
   auto fail = [](const std::string& m) { throw InputError("coupling: " + m); };
   if (!(krieger_dougherty_alpha_max > 0 && krieger_dougherty_alpha_max <= 1))

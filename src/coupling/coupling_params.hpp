@@ -4,6 +4,7 @@
 
 #include <string_view>
 
+#include "coupling/closures/blended_drag.hpp"
 #include "coupling/closures/mixture_viscosity.hpp"
 #include "coupling/interpolation.hpp"
 #include "coupling/solid_fraction.hpp"
@@ -17,12 +18,17 @@ namespace frazil::coupling {
 enum class CouplingMode { consistent, paper };
 CouplingMode coupling_mode_from_name(std::string_view name);  // InputError if unknown
 std::string_view coupling_mode_name(CouplingMode mode);
+DiluteDrag dilute_drag_from_name(std::string_view name);  // wen_yu | di_felice; InputError
+std::string_view dilute_drag_name(DiluteDrag d);
 
 struct CouplingParams {
   CouplingMode mode = CouplingMode::consistent;
   // 2D: closures see alpha_3D = 0.8574 alpha_2D^1.5 (method.md §4.2). The paper mode of the
   // filter case sets it false (the paper does not say; it used alpha_2D).
   bool map_2d_to_3d = true;
+  // Consistent mode: dilute branch of the blended closure, Wen–Yu (default) or Di Felice
+  // (closures/blended_drag.hpp); the Ergun branch takes over in the deposit either way.
+  DiluteDrag dilute_drag = DiluteDrag::wen_yu;
   // Viscosity of the fluid's viscous term: none (mu_C), paper (eq. 5), krieger_dougherty.
   MixtureViscosityModel fluid_viscosity = MixtureViscosityModel::none;
   Real krieger_dougherty_alpha_max = 0.64;

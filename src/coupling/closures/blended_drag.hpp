@@ -19,6 +19,24 @@
 //   k_WY = V_p (3/4) 0.44 rho s eps^(-3.65) / d                       (Re_eps >= 1000)
 // which tends to Schiller–Naumann 3 pi mu d f as alpha -> 0.
 //
+// Dilute branch alternative, Di Felice (1994) (method.md §3.2; option DiluteDrag::di_felice):
+// the two-fluid drag on a particle is F = k_DF (u_f - v) with the interstitial slip
+// s_i = |u_f - v| and
+//   k_DF = (pi d^2/8) eps^(1 - chi) (0.63 sqrt(Re_eps) + 4.8)^2 mu / d,
+//   Re_eps = eps rho s_i d / mu,  chi = 3.7 - 0.65 exp(-(1.5 - log10 Re_eps)^2 / 2)
+// (the particle module's drag_di_felice.hpp, written without the 1/Re singularity). frazil's
+// cell velocity U is divergence-free, i.e. the volume-averaged (mixture) velocity
+// eps u_f + alpha v: it equals the superficial fluid velocity of a fixed bed and is zero in a
+// closed vessel. Then u_f - v = (U - v)/eps, so s_i = |U - v|/eps and Re_eps = rho |U - v| d/mu.
+// In the two-fluid equations the fluid feels eps grad p; in frazil's single-phase ones it feels
+// grad p, so the per-particle coefficient that reproduces the two-fluid fixed bed *and* the
+// two-fluid suspension balance is the same k_p = beta/(n eps^2) as for Wen–Yu:
+//   k_DFc = k_DF / eps^2,  F_p = k_DFc (U - v)
+// (drag plus the dynamic pressure-gradient force, so it goes with Archimedes buoyancy). In the
+// Stokes limit k_DFc = 2.88 pi mu d eps^(-1 - chi): a closed-vessel suspension settles at
+// U_t eps^(chi + 1), n = chi + 1 = 4.70 at Re -> 0 (Richardson–Zaki 4.65; references.md §7).
+// As alpha -> 0: the Dallavalle single-sphere drag C_D = (0.63 + 4.8/sqrt(Re))^2.
+//
 // 2D (method.md §4.2): alpha_g is the geometric (area) fraction, the one whose cell sum of
 // particle areas is alpha_g V_c, and alpha the mapped 3D fraction the closure is calibrated
 // on; then the force per unit depth of the cell's particles, sum k_p U 3/(4 r_p), equals
@@ -64,9 +82,24 @@ inline Real ergun_k(const BlendedDragInput& in) {
          (in.mu * inverse_permeability(in.alpha, in.diameter) + c_f * in.rho * in.slip);
 }
 
-inline Real blended_k(const BlendedDragInput& in) {
+// Dilute-branch closure of the consistent mode.
+enum class DiluteDrag { wen_yu, di_felice };
+
+inline Real di_felice_k(const BlendedDragInput& in) {
+  const Real eps = 1 - in.alpha;
+  const Real re = in.rho * in.slip * in.diameter / in.mu;  // = eps rho s_i d / mu
+  const Real lg = re > 0 ? std::log10(re) : -300.0;
+  const Real chi = 3.7 - 0.65 * std::exp(-(1.5 - lg) * (1.5 - lg) / 2);
+  const Real c = 0.63 * std::sqrt(re) + 4.8;
+  const Real k_df =
+      3.14159265358979323846 * in.diameter / 8 * std::pow(eps, 1 - chi) * c * c * in.mu;
+  return k_df / (eps * eps);
+}
+
+inline Real blended_k(const BlendedDragInput& in, DiluteDrag dilute = DiluteDrag::wen_yu) {
   const Real phi = huilin_gidaspow_switch(in.alpha);
-  return (1 - phi) * wen_yu_k(in) + phi * ergun_k(in);
+  const Real k_dilute = dilute == DiluteDrag::di_felice ? di_felice_k(in) : wen_yu_k(in);
+  return (1 - phi) * k_dilute + phi * ergun_k(in);
 }
 
 }  // namespace frazil::coupling

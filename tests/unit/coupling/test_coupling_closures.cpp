@@ -4,10 +4,12 @@
 
 #include <cmath>
 
+#include "core/error.hpp"
 #include "coupling/closures/blended_drag.hpp"
 #include "coupling/closures/mixture_viscosity.hpp"
 #include "coupling/closures/porous_resistance.hpp"
 #include "coupling/closures/solid_fraction_mapping.hpp"
+#include "coupling/coupling_params.hpp"
 #include "coupling/drag_adapter.hpp"
 
 namespace frazil::coupling {
@@ -92,6 +94,60 @@ TEST(Closures, WenYuDiluteLimitIsSchillerNaumann) {
   // At alpha = 0 the blend is still 0.6 % Ergun (switch 1/2 + atan(-52.5)/pi), and Ergun is 0.
   EXPECT_NEAR(huilin_gidaspow_switch(0.0), 0.5 + std::atan(-52.5) / 3.14159265358979323846, 1e-15);
   EXPECT_NEAR(huilin_gidaspow_switch(0.2), 0.5, 1e-15);
+}
+
+// Di Felice (1994) as written in method.md §3.2, two-fluid form: force on one particle for
+// the interstitial slip s_i (evaluated here independently of blended_drag.hpp).
+Real di_felice_force(Real alpha, Real s_i) {
+  const Real eps = 1 - alpha;
+  const Real re = kRho * eps * s_i * kD / kMu;
+  const Real cd0 = std::pow(0.63 + 4.8 / std::sqrt(re), 2);
+  const Real chi = 3.7 - 0.65 * std::exp(-std::pow(1.5 - std::log10(re), 2) / 2);
+  const Real area = 3.14159265358979323846 * kD * kD / 4;
+  return 0.5 * cd0 * kRho * area * eps * eps * s_i * s_i * std::pow(eps, -chi);
+}
+
+TEST(Closures, DiFeliceDiluteLimitIsDallavalle) {
+  // alpha = 0: single sphere, C_D = (0.63 + 4.8/sqrt(Re))^2, F = C_D/2 rho pi d^2/4 s^2.
+  for (Real slip : {1e-5, 1e-3, 0.02, 0.3}) {
+    const Real re = kRho * kD * slip / kMu;
+    const Real cd = std::pow(0.63 + 4.8 / std::sqrt(re), 2);
+    const Real f = 0.5 * cd * kRho * 3.14159265358979323846 * kD * kD / 4 * slip * slip;
+    EXPECT_NEAR(di_felice_k(input(0.0, slip)) * slip, f, 1e-12 * f) << slip;
+  }
+  // Stokes limit: k = 2.88 pi mu d eps^(-1 - chi), chi -> 3.7 (n = chi + 1 = 4.7).
+  const Real k0 = 2.88 * 3.14159265358979323846 * kMu * kD;
+  for (Real alpha : {0.05, 0.1, 0.2}) {
+    const Real k = di_felice_k(input(alpha, 1e-12));
+    EXPECT_NEAR(k, k0 * std::pow(1 - alpha, -4.7), 1e-4 * k) << alpha;
+  }
+}
+
+TEST(Closures, DiFeliceConsistentFormMatchesTwoFluidBalances) {
+  // frazil's U is the mixture velocity (divergence-free). Two-fluid fixed bed at superficial U:
+  // eps grad p = -n F(s_i = U/eps)  ->  -dp/dx = n F / eps; frazil: -dp/dx = n k_p U.
+  for (Real alpha : {0.05, 0.15, 0.3}) {
+    for (Real u : {1e-4, 0.01}) {
+      const Real eps = 1 - alpha;
+      const BlendedDragInput in = input(alpha, u);
+      const Real n = alpha / in.volume;
+      const Real two_fluid = n * di_felice_force(alpha, u / eps) / eps;
+      EXPECT_NEAR(n * di_felice_k(in) * u, two_fluid, 1e-12 * two_fluid) << alpha << " " << u;
+      // Closed vessel, particles at -V_s (U = 0): two-fluid drag balances eps x net weight and
+      // s_i = V_s/eps, so the total upward force drag/eps must equal frazil's k_p V_s.
+      const Real vs = u;
+      EXPECT_NEAR(di_felice_k(in) * vs, di_felice_force(alpha, vs / eps) / eps,
+                  1e-12 * di_felice_k(in) * vs);
+    }
+  }
+  // The blend selects the Di Felice branch on request.
+  const BlendedDragInput in = input(0.1, 1e-3);
+  const Real phi = huilin_gidaspow_switch(0.1);
+  EXPECT_NEAR(blended_k(in, DiluteDrag::di_felice), (1 - phi) * di_felice_k(in) + phi * ergun_k(in),
+              1e-12 * di_felice_k(in));
+  EXPECT_EQ(dilute_drag_from_name("di_felice"), DiluteDrag::di_felice);
+  EXPECT_EQ(dilute_drag_name(DiluteDrag::wen_yu), "wen_yu");
+  EXPECT_THROW(dilute_drag_from_name("ergun"), InputError);
 }
 
 TEST(Closures, ErgunBranchReproducesErgunForAFixedBed) {
