@@ -2,3 +2,5 @@ frazil_add_test(NAME test_coupling_ergun LABEL verification
   SOURCES test_coupling_ergun.cpp LIBS frazil_coupling)
 frazil_add_test(NAME test_coupling_balance LABEL verification
   SOURCES test_coupling_balance.cpp LIBS frazil_coupling)
+frazil_add_test(NAME test_coupling_hindered_settling LABEL verification
+  SOURCES test_coupling_hindered_settling.cpp LIBS frazil_coupling)
