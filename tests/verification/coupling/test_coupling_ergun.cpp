@@ -1,14 +1,18 @@
 // Ergun verification (references.md §8 "Test"; issue 8): fluid forced through a frozen random
 // bed of disks (d = 400 um) in a 2D channel with symmetry walls, consistent-mode coupling
 // (blended k_p, 2D->3D mapping, the drag reaction is the fluid's only fluid–solid term).
-//   1. -dp/dx in the bed core (> 3 d from the bed faces) matches Ergun's equation at the
-//      bed's porosity, measured geometrically in the same core (area fraction by a fine
+//   1. -dp/dx in the bed core (> 3 b = 9 d from the bed faces) matches Ergun's equation at
+//      the bed's porosity, measured geometrically in the same core (area fraction by a fine
 //      sampling grid, mapped to 3D by alpha_3D = 0.8574 alpha_2D^1.5), within 5 %, at a
-//      creeping (Re* < 1) and an inertial (Re* ~ 50) flow rate;
+//      creeping (Re* < 1) and an inertial (Re* ~ 25) flow rate;
 //   2. the total drag on the bed (force per unit depth, sum_p k_p u_p 3/(4 r)) equals
 //      Delta p x H within 1 %.
 // The bed is frozen (v_p = 0), so the drag of particle p is k_p u(x_p); the fluid gets it
 // back through the deposition weights, semi-implicitly, iterated to steady state.
+// The closures see the solid fraction smoothed with b = 3 d (method.md §4.1 option 3): on
+// the raw divided-volume field (about 4 particles per 1 mm cell, rms 0.066 on 0.53) the
+// fluid resolves a heterogeneous permeability and channels through the more open cells,
+// and the creeping case was 8.0 % below Ergun (10.8 % with the wall layer, see random_bed).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,26 +40,40 @@ struct Bed {
   std::vector<Real> r;
 };
 
+// Smoothing bandwidth b = 3 d of the deposition, and the core: > 3 b = 18 r from the bed faces
+// (the implicit smoothing kernel decays like exp(-2 |x|/b): < 0.3 % of the faces' jump left).
+constexpr Real kBandwidth = 3 * 2 * kR, kCore = 18;
+
 // Random sequential addition of equal disks in the bed region (seeded), near its jamming
-// limit (area fraction ~ 0.5). Disks may not cross the bed's x-limits or the walls.
+// limit (area fraction ~ 0.53). Disks may not cross the bed's x-limits; in y the bed is
+// periodic with period H (overlaps tested with the nearest image), so it has no wall layer:
+// with disks kept off the walls the rows next to the walls are 11 % more open (0.47 against
+// 0.53) and carry 1.7 x the mean flow, a container-wall effect that Ergun's correlation
+// (D/d -> infinity) excludes. The fluid still sees symmetry planes; a disk crossing y = 0 or H
+// is deposited whole in its host cell (solid_fraction.hpp), which keeps the rows' mean alpha.
 Bed random_bed() {
   std::mt19937_64 g(11);
   auto u = [&](Real a, Real b) { return a + (b - a) * (static_cast<Real>(g() >> 11) * 0x1.0p-53); };
   Bed bed;
   const Real cs = 2 * kR;  // bucket grid for the overlap test
-  const int nx = static_cast<int>((kBed1 - kBed0) / cs) + 1, ny = static_cast<int>(kH / cs) + 1;
+  const int nx = static_cast<int>((kBed1 - kBed0) / cs) + 1, ny = static_cast<int>(kH / cs);
+  const Real csy = kH / ny;
   std::vector<std::vector<int>> bucket(static_cast<std::size_t>(nx * ny));
   for (int t = 0; t < 400000; ++t) {
-    const Vec3 p(u(kBed0 + kR, kBed1 - kR), u(kR, kH - kR), 0);
-    const int bx = static_cast<int>((p[0] - kBed0) / cs), by = static_cast<int>(p[1] / cs);
+    const Vec3 p(u(kBed0 + kR, kBed1 - kR), u(0, kH), 0);
+    const int bx = static_cast<int>((p[0] - kBed0) / cs);
+    const int by = std::min(ny - 1, static_cast<int>(p[1] / csy));
     bool ok = true;
     for (int i = std::max(0, bx - 1); i <= std::min(nx - 1, bx + 1) && ok; ++i)
-      for (int j = std::max(0, by - 1); j <= std::min(ny - 1, by + 1) && ok; ++j)
-        for (int k : bucket[static_cast<std::size_t>(i * ny + j)])
-          if ((bed.x[static_cast<std::size_t>(k)] - p).norm() < 2 * kR) {
+      for (int jj = by - 1; jj <= by + 1 && ok; ++jj)
+        for (int k : bucket[static_cast<std::size_t>(i * ny + (jj + ny) % ny)]) {
+          Vec3 d = bed.x[static_cast<std::size_t>(k)] - p;
+          d[1] -= kH * std::round(d[1] / kH);
+          if (d.norm() < 2 * kR) {
             ok = false;
             break;
           }
+        }
     if (!ok) continue;
     bucket[static_cast<std::size_t>(bx * ny + by)].push_back(static_cast<int>(bed.x.size()));
     bed.x.push_back(p);
@@ -64,22 +82,33 @@ Bed random_bed() {
   return bed;
 }
 
-// Area fraction of the disks in [x0, x1] x [0, H] by a 2 um sampling grid (independent of
-// the deposition code).
+// Area fraction of the disks (and their periodic images in y) in [x0, x1] x [0, H] by a 2 um
+// sampling grid, independently of the deposition code.
 Real measured_area_fraction(const Bed& bed, Real x0, Real x1) {
-  const Real h = 2e-6;
+  const Real h = 2e-6, cs = 2 * kR;
+  const int nb = static_cast<int>(kL / cs) + 2;
+  std::vector<std::vector<std::size_t>> col(static_cast<std::size_t>(nb));  // disks by x
+  for (std::size_t k = 0; k < bed.x.size(); ++k)
+    col[static_cast<std::size_t>(bed.x[k][0] / cs)].push_back(k);
   long in = 0, all = 0;
-  for (Real x = x0 + h / 2; x < x1; x += h)
+  for (Real x = x0 + h / 2; x < x1; x += h) {
+    const int b = static_cast<int>(x / cs);
     for (Real y = h / 2; y < kH; y += h) {
       ++all;
-      for (std::size_t k = 0; k < bed.x.size(); ++k) {
-        const Real dx = x - bed.x[k][0], dy = y - bed.x[k][1];
-        if (std::abs(dx) < kR && dx * dx + dy * dy < kR * kR) {
-          ++in;
-          break;
+      bool hit = false;
+      for (int bb = std::max(0, b - 1); bb <= std::min(nb - 1, b + 1) && !hit; ++bb)
+        for (std::size_t k : col[static_cast<std::size_t>(bb)]) {
+          const Real dx = x - bed.x[k][0];
+          Real dy = y - bed.x[k][1];
+          dy -= kH * std::round(dy / kH);
+          if (std::abs(dx) < kR && dx * dx + dy * dy < kR * kR) {
+            hit = true;
+            break;
+          }
         }
-      }
+      if (hit) ++in;
     }
+  }
   return static_cast<Real>(in) / static_cast<Real>(all);
 }
 
@@ -94,8 +123,7 @@ Result force_through_bed(const Bed& bed, Real U) {
   const mesh::Mesh m = mesh::make_channel_2d({kL, kH, 30, 10});  // 1 mm cells (paper)
   const mesh::PointLocator loc(m);
   DepositionParams dp;
-  dp.smoothing_bandwidth = 0;  // the default: divided volume only (smoothing would bleed
-                               // the bed into the empty channel and lower the core alpha)
+  dp.smoothing_bandwidth = kBandwidth;  // closures on a filtered alpha (zero flux at walls)
   SolidFraction sf(m, loc, dp);
   std::vector<Index> host(bed.x.size(), kInvalidIndex);
   sf.deposit(bed.x, bed.r, host);
@@ -155,7 +183,7 @@ Result force_through_bed(const Bed& bed, Real U) {
     res.drag += k[p] * interp.at(bed.x[p], host[p])[0] * scale[p];
   res.dp = fluid.pressure_drop("inlet", "outlet");
   // Core gradient: least-squares slope of the column-mean pressure over x in the core.
-  const Real c0 = kBed0 + 6 * kR, c1 = kBed1 - 6 * kR;
+  const Real c0 = kBed0 + kCore * kR, c1 = kBed1 - kCore * kR;
   Real sx = 0, sy = 0, sxx = 0, sxy = 0;
   long n = 0;
   for (Index cell = 0; cell < m.n_cells(); ++cell) {
@@ -184,7 +212,7 @@ class ErgunBed : public ::testing::TestWithParam<Real> {
  protected:
   static void SetUpTestSuite() {
     bed_ = random_bed();
-    phi_core_ = measured_area_fraction(bed_, kBed0 + 6 * kR, kBed1 - 6 * kR);
+    phi_core_ = measured_area_fraction(bed_, kBed0 + kCore * kR, kBed1 - kCore * kR);
   }
   static inline Bed bed_;
   static inline Real phi_core_ = 0;
@@ -208,16 +236,11 @@ TEST_P(ErgunBed, CoreGradientAndTotalDrag) {
   EXPECT_NEAR(r.drag, r.dp * kH, 0.01 * r.dp * kH);
 }
 
-// Re* ~ 25 (inertial term ~ 40 % of the total): passes (-2.6 %).
+// Re* ~ 25 (inertial term ~ 40 % of the total) and Re* < 1 (viscous). Measured in
+// docs/validation/coupling.md §4: -0.3 % and -2.2 %. Before (walls in the bed, no smoothing,
+// core > 3 d): -2.6 % and -10.8 %.
 INSTANTIATE_TEST_SUITE_P(Inertial, ErgunBed, ::testing::Values(0.05));
-// Re* < 1 (viscous): FAILS today, -dp/dx 10.8 % below Ergun (1 mm cells, no smoothing;
-// -7.7 % with 0.5 mm cells and b = 3d smoothing). Disabled, not loosened, until the cause is
-// fixed — see docs/validation/coupling.md §4: the deposited solid fraction is right in the
-// core (0.5303 vs 0.5305 measured geometrically) and the bed's total drag balances dp x H to
-// 1e-5, but the per-cell solid fraction fluctuates (about 4 particles per cell) and the fluid
-// channels through the more open cells, lowering the effective Darcy resistance.
-// Run with --gtest_also_run_disabled_tests.
-INSTANTIATE_TEST_SUITE_P(DISABLED_Creeping, ErgunBed, ::testing::Values(5e-4));
+INSTANTIATE_TEST_SUITE_P(Creeping, ErgunBed, ::testing::Values(5e-4));
 
 }  // namespace
 }  // namespace frazil::coupling
