@@ -7,7 +7,7 @@
 // BDF2 alike) because the Rhie–Chow face flux interpolated V/a~ and (rho V/dt)/a~ as ratios:
 // the converged face flux then carried an O(h^2) defect that depended on dt, i.e. a
 // first-order-in-dt error whatever the time scheme. The steady state reached by time stepping
-// (the same vortex with frozen boundary values, run to t = 50) differed by 1e-3 between two dt.
+// (the same vortex with frozen boundary values, run to t = 50) differed by ~1e-3 between two dt.
 // rhie_chow.hpp now interpolates the coefficients, so that defect is independent of alpha and
 // dt; SteadyStateIndependentOfDt below guards it.
 #include <gtest/gtest.h>
@@ -94,7 +94,8 @@ TEST(TaylorGreen, Bdf1IsFirstOrder) {
 // method.md §2.3: the converged Rhie–Chow flux must not depend on dt. With the boundary values
 // frozen at t = 0 the flow settles to a steady state (viscous time ~ 1/(2 nu) = 10, run to
 // t = 100); the end states for dt = 100/32 and 100/64 and the steady SIMPLE solution must agree
-// to solver tolerance (they differed by 1e-3 before the fix: first order in dt).
+// to solver tolerance (before the fix: 1.7e-4 between the two dt and 5.7e-4 from steady, first
+// order in dt).
 TEST(TaylorGreen, SteadyStateIndependentOfDt) {
   const double pi = std::numbers::pi;
   const mesh::Mesh m = mesh::make_channel_2d({pi, pi, 12, 12, 1.0, false, std::nullopt});
