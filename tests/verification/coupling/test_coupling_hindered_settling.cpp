@@ -22,9 +22,10 @@
 // k_p = 2.88 pi mu d eps^(-1-chi), chi = 3.70 at Re -> 0, hence U_s = U_t eps^4.70 with U_t
 // the closure's own single-sphere terminal velocity (Dallavalle C_D = (0.63 + 4.8/sqrt Re)^2,
 // computed below from the formula; 0.4 % above Stokes at Re = 0.02); 1 % from RZ's eps^4.65
-// at alpha = 0.15. The Ergun branch of the blend is < 2.5 % of the weight at alpha <= 0.15 and
-// within 2 % of Di Felice there. (With pressure-gradient buoyancy frazil's particles would
-// feel the dynamic pressure gradient on top of k_p, which already contains it: U_s/(1 + alpha).)
+// at alpha = 0.15. The Ergun branch of the blend has 0.8 / 1.2 / 2.4 % of the weight at alpha =
+// 0.05 / 0.10 / 0.15 and changes k_p by < 0.5 % there. (With pressure-gradient buoyancy frazil's
+// particles feel the dynamic pressure gradient on top of k_p, which already contains it: U_s/(1 +
+// phi), phi the area fraction; measured -10.5 / -16.2 / -19.9 % vs RZ, this test then fails.)
 //
 // Why a stratified start and b = 12 d (measured, docs/validation/coupling.md §8): the slip
 // |U(x_p) - v_p| matches the closure's prediction within 2 % in every run; what differs is the
