@@ -82,7 +82,7 @@ void FilterCaseParams::validate() const {
   if (!(inlet_velocity > 0)) fail("inlet_velocity must be > 0");
   if (pump_curve) {
     if (!(pump_relaxation > 0 && pump_relaxation <= 1)) fail("pump_relaxation must be in (0, 1]");
-    if (inlet_velocity * height > pump_curve->max_flow_rate())
+    if (inlet_velocity * height > pump_curve->max_flow_rate() * (1 + 1e-9))
       fail("the initial inlet flow rate inlet_velocity * height = " +
            std::to_string(inlet_velocity * height) + " m^2/s exceeds the pump's free delivery " +
            std::to_string(pump_curve->max_flow_rate()) + " m^2/s");

@@ -132,10 +132,11 @@ PumpCurveInlet::PumpCurveInlet(const mesh::Mesh& mesh, PumpCurve curve,
     throw InputError(fmt::format("pump-curve inlet: patch '{}' has no area", settings_.inlet));
   inertance_ = settings_.inertia_correction ? density * mesh.total_volume() / (area_ * area_) : 0;
   Real q = settings_.initial_flow_rate < 0 ? curve_.max_flow_rate() : settings_.initial_flow_rate;
-  if (q > curve_.max_flow_rate())
+  if (q > curve_.max_flow_rate() * (1 + 1e-9))  // rounding of U A against Q0 is not an error
     throw InputError(fmt::format(
         "pump-curve inlet: initial flow rate {} m^3/s exceeds the pump's free delivery {} m^3/s", q,
         curve_.max_flow_rate()));
+  q = std::min(q, curve_.max_flow_rate());
   state_->q = q;
   state_->area = area_;
   state_->direction = -outward.normalized();

@@ -64,7 +64,7 @@ void read_inlet(const config::ResolvedConfig& cfg, coupling::FilterCaseParams& p
   }
   p.pump_relaxation = cfg.get_real("inlet.pump_relaxation");
   const Real q_start = p.inlet_velocity * p.height;
-  if (q_start > p.pump_curve->max_flow_rate())
+  if (q_start > p.pump_curve->max_flow_rate() * (1 + 1e-9))  // not for rounding of U H
     throw cfg.error_at("fluid.inlet_velocity",
                        fmt::format("the initial flow rate fluid.inlet_velocity * mesh.height = {} "
                                    "m^2/s exceeds the pump's free delivery {} m^2/s; allowed: "

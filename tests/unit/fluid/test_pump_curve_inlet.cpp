@@ -122,6 +122,9 @@ TEST(PumpCurveInlet, RejectsBadSettings) {
   s.initial_flow_rate = 2e-3;  // above the free delivery
   EXPECT_THROW(PumpCurveInlet(m, c, s, 1.0), InputError);
   s = {};
+  s.initial_flow_rate = 0.1 * 0.025;  // 0.0025000000000000005: Q0 up to rounding, clamped to Q0
+  EXPECT_EQ(PumpCurveInlet(m, PumpCurve::quadratic(1.0, 0.0025), s, 1.0).flow_rate(), 0.0025);
+  s = {};
   const PumpCurveInlet pump(m, c, s, 1.0);
   EXPECT_NEAR(pump.inlet_area(), 0.1, 1e-14);
   EXPECT_NEAR(pump.inertance(), 1.0 * 0.1 / (0.1 * 0.1), 1e-12);  // rho L / H
