@@ -27,6 +27,7 @@ add_library(frazil_app_lib
   commands/schema_command.cpp
   commands/mesh_command.cpp
   commands/plot_command.cpp
+  commands/compare_command.cpp
 )
 target_link_libraries(frazil_app_lib PUBLIC frazil_case_schema frazil_core CLI11::CLI11
                                       PRIVATE frazil_options)

@@ -1,5 +1,6 @@
-// `frazil mesh` and `frazil plot` through the same entry point as the executable.
+// `frazil mesh`, `frazil plot` and `frazil compare` through the same entry point as the executable.
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -63,6 +64,36 @@ TEST(PlotCommand, MissingResultsFolderIsAnInputError) {
 TEST(PlotCommand, RejectsAnUnknownFormat) {
   const CliResult r = run({"plot", "/tmp", "--format", "gif"});
   EXPECT_EQ(r.code, 2);
+}
+
+// A results folder with a series.csv of `rows` rows.
+std::filesystem::path fake_results(const std::string& name, int rows) {
+  const auto dir = std::filesystem::temp_directory_path() / "frazil_compare_test" / name;
+  std::filesystem::create_directories(dir);
+  std::ofstream out(dir / "series.csv");
+  out << "time,pressure_drop,captured,deposit_thickness\n";
+  for (int i = 0; i < rows; ++i) out << 1e-3 * i << ',' << 2.0 * i << ',' << i << ",1e-4\n";
+  return dir;
+}
+
+TEST(CompareCommand, DrawsOneFigurePerColumnGiven) {
+  const auto out = std::filesystem::temp_directory_path() / "frazil_compare_test" / "figures";
+  std::filesystem::remove_all(out);
+  const CliResult r = run({"compare", fake_results("consistent", 20), fake_results("paper", 30),
+                           "--column", "pressure_drop", "--out", out, "--width", "400"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(out / "compare_pressure_drop.png"));
+  EXPECT_FALSE(std::filesystem::exists(out / "compare_captured.png"));  // --column replaces
+  EXPECT_NE(r.out.find("1 figures written"), std::string::npos) << r.out;
+}
+
+TEST(CompareCommand, UnknownColumnIsAnInputErrorNamingTheRun) {
+  const CliResult r = run({"compare", fake_results("consistent", 5), "--label", "consistent mode",
+                           "--column", "no_such_column", "--out",
+                           std::filesystem::temp_directory_path() / "frazil_compare_test" / "x"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("run 'consistent mode' has no column 'no_such_column'"), std::string::npos)
+      << r.err;
 }
 
 }  // namespace

@@ -1,0 +1,60 @@
+// frazil compare RUN_DIR... [--label L]... [--column C]... [--out DIR] [--format F] [--width PX]
+//
+// Several runs side by side (render/run_comparison.hpp): one figure per series.csv column, each
+// run's curve on one frame, e.g. the filter case in consistent and paper mode:
+//   frazil compare results/consistent results/paper --label consistent --label paper
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "app/commands/commands.hpp"
+#include "render/run_comparison.hpp"
+
+namespace frazil::app {
+
+namespace {
+
+struct CompareOptions {
+  std::vector<std::string> runs;
+  std::vector<std::string> labels;
+  std::vector<std::string> columns{"pressure_drop", "captured", "deposit_thickness"};
+  std::string out = "comparison";
+  std::string format = "png";
+  int width = 1200;
+  double dpi = 150;
+};
+
+void compare(const CompareOptions& options, const CommandContext& context) {
+  const std::vector<std::filesystem::path> folders(options.runs.begin(), options.runs.end());
+  const auto runs = render::read_compared_runs(folders, options.labels);
+  render::FigureOptions figure;
+  figure.format = render::image_format_from_name(options.format);
+  figure.width_px = options.width;
+  figure.dpi = options.dpi;
+  const auto files = render::draw_run_comparison(options.out, runs, options.columns, figure);
+  for (const auto& file : files) context.out << file.string() << '\n';
+  context.out << fmt::format("{} figures written\n", files.size());
+}
+
+}  // namespace
+
+void add_compare_command(CLI::App& app, const CommandContext& context) {
+  auto options = std::make_shared<CompareOptions>();
+  CLI::App* command =
+      app.add_subcommand("compare", "Draw series.csv columns of several runs on common figures");
+  command->add_option("runs", options->runs, "Results folders of the runs")->required();
+  command->add_option("--label", options->labels, "Legend entry per run (in run order)");
+  command->add_option("--column", options->columns,
+                      "series.csv columns to draw (default: pressure_drop, captured, "
+                      "deposit_thickness)");
+  command->add_option("--out", options->out, "Folder for the figures (default: comparison)");
+  command->add_option("--format", options->format, "png, svg or pdf")
+      ->check(CLI::IsMember({"png", "svg", "pdf"}));
+  command->add_option("--width", options->width, "Figure width in pixels")
+      ->check(CLI::Range(200, 10000));
+  command->add_option("--dpi", options->dpi, "Resolution (dots per inch)")
+      ->check(CLI::Range(30.0, 1200.0));
+  command->callback([options, &context] { compare(*options, context); });
+}
+
+}  // namespace frazil::app
