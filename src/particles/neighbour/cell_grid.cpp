@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "core/error.hpp"
 
 namespace frazil::particles {
@@ -22,13 +24,16 @@ void CellGrid::build(std::span<const Vec3> x, Real cell_size, int dim) {
   h_ = cell_size;
   const auto n = static_cast<Index>(x.size());
   Vec3 lo = Vec3::Constant(0), hi = Vec3::Constant(0);
-  if (n > 0) {
-    lo = x[0];
-    hi = x[0];
-    for (const Vec3& p : x) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
+  for (Index p = 0; p < n; ++p) {
+    // A NaN or infinite position would make the grid size below loop forever: stop instead.
+    if (!x[p].allFinite()) {
+      throw RunError(
+          fmt::format("particle {} has a non-finite position ({}, {}, {}): the particle "
+                      "step diverged (check the time step and the forces)",
+                      p, x[p].x(), x[p].y(), x[p].z()));
     }
+    lo = p == 0 ? x[p] : lo.cwiseMin(x[p]);
+    hi = p == 0 ? x[p] : hi.cwiseMax(x[p]);
   }
   lo_ = lo;
   const double max_cells = 4.0 * n + 64;

@@ -1,9 +1,12 @@
 // Cell-list candidates against brute force, 2D (z ignored) and 3D, and plane candidates.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 
+#include "core/error.hpp"
 #include "particles/neighbour/candidates.hpp"
 
 namespace fp = frazil::particles;
@@ -53,6 +56,22 @@ TEST_P(CellGridTest, MatchesBruteForce) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Dims, CellGridTest, ::testing::Values(2, 3));
+
+TEST(CellGrid, NonFinitePositionIsARunErrorNotAHang) {
+  for (const Real bad :
+       {std::numeric_limits<Real>::quiet_NaN(), std::numeric_limits<Real>::infinity()}) {
+    std::vector<Vec3> x{Vec3(0, 0, 0), Vec3(1e-3, bad, 0), Vec3(2e-3, 0, 0)};
+    fp::CellGrid grid;
+    try {
+      grid.build(x, 5e-4, 2);
+      FAIL() << "accepted a non-finite position";
+    } catch (const frazil::RunError& e) {
+      EXPECT_NE(std::string(e.what()).find("particle 1 has a non-finite position"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
 
 TEST(PlaneCandidates, GapsSieveAndOutside) {
   std::vector<fp::Plane> planes(2);
