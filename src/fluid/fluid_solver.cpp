@@ -297,8 +297,10 @@ void FluidSolver::check_divergence(const IterationReport& it, long step, int out
                    std::to_string(it.continuity) + ")");
   };
   if (!std::isfinite(r)) fail("non-finite residual");
-  if (first_residual_ <= 0.0) first_residual_ = std::max(r, 1e-300);
-  if (r > params_.divergence_factor * first_residual_) {
+  // Growth is measured from the first residual above the outer tolerance: a fluid at rest has
+  // zero residuals until something drives it, and that start is not a divergence.
+  if (first_residual_ <= 0.0 && r > params_.outer_tolerance) first_residual_ = r;
+  if (first_residual_ > 0.0 && r > params_.divergence_factor * first_residual_) {
     fail("residual grew by more than " + std::to_string(params_.divergence_factor));
   }
   for (Index c = 0; c < mesh_->n_cells(); ++c) {

@@ -258,20 +258,24 @@ namespace {
 
 // Normalised residual sum|b - A x| / (sum_P a_P * U_ref), U_ref = max |u| over all cells and
 // components (scale-free; unlike OpenFOAM's form it stays meaningful for uniform fields).
+// A fluid at rest (U_ref = 0) has no velocity scale: the residual is then relative to the
+// forcing, sum|b - A x| / sum|b| (1 when a source first drives it, 0 when nothing does).
 Real normalised_residual(const linalg::CsrMatrix& m, std::span<const Real> b,
                          std::span<const Real> x, Real u_ref) {
   const Index n = m.n_rows();
   const auto off = m.row_offsets();
   const auto val = m.values();
   const auto col = m.col_indices();
-  Real num = 0.0, den = 0.0;
+  Real num = 0.0, den = 0.0, forcing = 0.0;
   for (Index r = 0; r < n; ++r) {
     Real ax = 0.0;
     for (Index k = off[r]; k < off[r + 1]; ++k) ax += val[k] * x[col[k]];
     num += std::abs(b[r] - ax);
     den += std::abs(m.diagonal(r));
+    forcing += std::abs(b[r]);
   }
-  return num / (den * u_ref + 1e-300);
+  if (u_ref > 0.0) return num / (den * u_ref);
+  return forcing > 0.0 ? num / forcing : 0.0;
 }
 
 }  // namespace
@@ -286,7 +290,7 @@ MomentumReport solve_momentum(const mesh::Mesh& mesh, const MomentumSystem& sys,
   std::vector<Real> b(static_cast<std::size_t>(nc));
   if (work.nnz() != sys.matrix.nnz()) work = sys.matrix;
   const auto& diag = sys.matrix.diagonal_positions();
-  Real u_ref = 1e-300;
+  Real u_ref = 0.0;
   for (int i = 0; i < mesh.dim(); ++i) {
     for (const Real v : u[i]) u_ref = std::max(u_ref, std::abs(v));
   }

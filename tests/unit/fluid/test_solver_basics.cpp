@@ -89,5 +89,25 @@ TEST(FluidSolver, NonFiniteSourceStopsTheRunWithRunError) {
   EXPECT_THROW(s.solve_steady(), RunError);
 }
 
+// A closed box at rest has zero residuals until something drives it (particles arriving, a
+// source switched on): that later, finite residual is not a divergence.
+TEST(FluidSolver, FlowStartingFromRestIsNotTakenForDivergence) {
+  const mesh::Mesh m = channel();
+  BoundaryConditions walls(m);
+  for (const char* patch : {"inlet", "outlet", "bottom", "top"}) {
+    walls.set(patch, PatchBc::no_slip_wall());
+  }
+  FluidSolver s(m, FluidParams{}, walls);
+  for (int k = 0; k < 3; ++k) s.step(0.01);
+  VectorField src(m.n_cells());
+  for (Index c = 0; c < m.n_cells(); ++c) src[0][c] = m.cell_centroid(c).y() > 0.5 ? 1.0 : -1.0;
+  s.set_momentum_source(src, std::vector<Real>(static_cast<std::size_t>(m.n_cells()), 0.0));
+  for (int k = 0; k < 3; ++k) EXPECT_NO_THROW(s.step(0.01)) << "step " << k;
+  Real largest = 0.0;
+  for (Index c = 0; c < m.n_cells(); ++c) largest = std::max(largest, std::abs(s.velocity()[0][c]));
+  EXPECT_GT(largest, 1e-3);  // the source did drive a flow
+  EXPECT_TRUE(std::isfinite(largest));
+}
+
 }  // namespace
 }  // namespace frazil::fluid
