@@ -96,6 +96,8 @@ coupling::FilterCaseParams read_filter_params(const config::ResolvedConfig& cfg,
   p.fluid.relax_pressure = cfg.get_real("fluid.relax_pressure");
   p.fluid.algorithm = cfg.get_string("fluid.algorithm");
   p.fluid.time_scheme = cfg.get_string("fluid.time_scheme");
+  p.fluid.order = static_cast<int>(cfg.get_int("fluid.order"));
+  p.coupling.dilute_drag = coupling::dilute_drag_from_name(cfg.get_string("coupling.dilute_drag"));
   if (cfg.get_bool("fluid.steady"))
     throw cfg.error_at("fluid.steady", "the filter case is transient: must be false");
 

@@ -24,6 +24,7 @@ fluid::FluidParams read_fluid_params(const config::ResolvedConfig& cfg) {
   p.viscosity = cfg.get_real("fluid.viscosity");
   p.algorithm = cfg.get_string("fluid.algorithm");
   p.time_scheme = cfg.get_string("fluid.time_scheme");
+  p.order = static_cast<int>(cfg.get_int("fluid.order"));
   p.max_outer_iterations = static_cast<int>(cfg.get_int("fluid.max_outer_iterations"));
   p.max_steady_iterations = static_cast<int>(cfg.get_int("fluid.max_steady_iterations"));
   p.outer_tolerance = cfg.get_real("fluid.outer_tolerance");
@@ -166,9 +167,10 @@ std::optional<FluidCaseErrors> run_fluid_case(RunContext& context, FluidCaseSetu
   const RunSettings& run = context.settings;
   const bool steady = context.config.get_bool("fluid.steady");
   spdlog::info(
-      "{}: {} cells ({}D), {}", setup.kind, setup.mesh.n_cells(), setup.mesh.dim(),
+      "{}: {} cells ({}D), {}, MLS degree {}", setup.kind, setup.mesh.n_cells(), setup.mesh.dim(),
       steady ? "steady SIMPLE"
-             : fmt::format("transient {} {}", setup.params.algorithm, setup.params.time_scheme));
+             : fmt::format("transient {} {}", setup.params.algorithm, setup.params.time_scheme),
+      setup.params.order);
   fluid::FluidSolver f(setup.mesh, setup.params, setup.boundary(setup.mesh));
   if (setup.initial_velocity)
     f.set_initial_condition(*setup.initial_velocity, [](const Vec3&) { return 0.0; });

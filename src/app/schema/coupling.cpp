@@ -12,6 +12,12 @@ void declare_coupling(config::Schema& schema) {
       .doc(
           "consistent: one blended drag closure, its reaction is the fluid's only fluid-solid "
           "term; paper: mixture viscosity + Carman-Kozeny sink + single-particle drag (§4.5).");
+  s.enumeration("dilute_drag", {"wen_yu", "di_felice"})
+      .default_value("wen_yu")
+      .doc(
+          "Consistent mode: the drag closure below the packed-bed blend (Wen-Yu, or Di Felice's "
+          "voidage function, which reproduces Richardson-Zaki hindered settling; "
+          "docs/validation/coupling.md). Not used in paper mode.");
 }
 
 }  // namespace frazil::app::schema

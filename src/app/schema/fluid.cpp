@@ -39,6 +39,10 @@ void declare_fluid(config::Schema& schema) {
   s.enumeration("time_scheme", {"bdf1", "bdf2"})
       .default_value("bdf1")
       .doc("Time discretisation: backward Euler (bdf1) or second-order backward (bdf2).");
+  s.integer("order").min(1).max(3).default_value(1).doc(
+      "Degree p of the MLS reconstruction of face values and gradients (scheme order p + 1): "
+      "1 is the robust second-order baseline; 2 and 3 add deferred high-order corrections "
+      "(docs/validation/fluid.md, MLS orders 2-3).");
   s.real("relax_pressure", "-")
       .greater_than(0.0)
       .max(1.0)

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <regex>
 
 #include "cli_harness.hpp"
@@ -88,6 +89,24 @@ TEST_F(FluidRunners, KovasznayErrorFallsAtSecondOrder) {
   const double ea = logged_velocity_error(out_ / "a"), eb = logged_velocity_error(out_ / "b");
   EXPECT_GE(std::log2(ea / eb), 1.5) << ea << " -> " << eb;
   EXPECT_NE(slurp(out_ / "b" / "log.txt").find("pressure L2"), std::string::npos);
+}
+
+// fluid.order reaches the solver: the cubic MLS reconstruction (degree 3, scheme order 4)
+// converges faster than order 2 on the same meshes (docs/validation/fluid.md: 4.3 on finer ones).
+TEST_F(FluidRunners, KovasznayDegreeThreeConvergesFasterThanSecondOrder) {
+  const std::vector<std::string> coarse{"mesh.nx=12", "mesh.ny=16", "output.figures=false",
+                                        "fluid.order=3"};
+  const std::vector<std::string> fine{"mesh.nx=24", "mesh.ny=32", "output.figures=false",
+                                      "fluid.order=3"};
+  const auto a = run("kovasznay", out_ / "a", coarse);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const auto b = run("kovasznay", out_ / "b", fine);
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_NE(slurp(out_ / "b" / "log.txt").find("MLS degree 3"), std::string::npos);
+  const double ea = logged_velocity_error(out_ / "a"), eb = logged_velocity_error(out_ / "b");
+  std::printf("kovasznay degree 3: velocity L2 %.3e -> %.3e, order %.2f\n", ea, eb,
+              std::log2(ea / eb));
+  EXPECT_GE(std::log2(ea / eb), 3.0) << ea << " -> " << eb;
 }
 
 TEST_F(FluidRunners, CavityComparesWithGhia) {
