@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/runner_registry.hpp"
+#include "render/figure_options.hpp"
 
 namespace frazil::app {
 
@@ -40,5 +41,14 @@ const RunnerEntry& find_runner(const config::ResolvedConfig& config, const Runne
 
 // Adds the repeatable `--set section.key=value` option.
 void add_set_option(CLI::App& command, std::vector<std::string>& overrides);
+
+// Figure settings of the commands that draw (plot, compare): --format, --width, --dpi.
+struct FigureArguments {
+  std::string format = "png";
+  int width = 1200;
+  double dpi = 150;
+};
+void add_figure_options(CLI::App& command, FigureArguments& figure);
+render::FigureOptions to_figure_options(const FigureArguments& figure);
 
 }  // namespace frazil::app

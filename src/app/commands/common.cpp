@@ -21,4 +21,21 @@ void add_set_option(CLI::App& command, std::vector<std::string>& overrides) {
       ->allow_extra_args(false);
 }
 
+void add_figure_options(CLI::App& command, FigureArguments& figure) {
+  command.add_option("--format", figure.format, "png, svg or pdf")
+      ->check(CLI::IsMember({"png", "svg", "pdf"}));
+  command.add_option("--width", figure.width, "Figure width in pixels")
+      ->check(CLI::Range(200, 10000));
+  command.add_option("--dpi", figure.dpi, "Resolution (dots per inch)")
+      ->check(CLI::Range(30.0, 1200.0));
+}
+
+render::FigureOptions to_figure_options(const FigureArguments& figure) {
+  render::FigureOptions options;
+  options.format = render::image_format_from_name(figure.format);
+  options.width_px = figure.width;
+  options.dpi = figure.dpi;
+  return options;
+}
+
 }  // namespace frazil::app

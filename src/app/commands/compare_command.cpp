@@ -19,19 +19,14 @@ struct CompareOptions {
   std::vector<std::string> labels;
   std::vector<std::string> columns{"pressure_drop", "captured", "deposit_thickness"};
   std::string out = "comparison";
-  std::string format = "png";
-  int width = 1200;
-  double dpi = 150;
+  FigureArguments figure;
 };
 
 void compare(const CompareOptions& options, const CommandContext& context) {
   const std::vector<std::filesystem::path> folders(options.runs.begin(), options.runs.end());
   const auto runs = render::read_compared_runs(folders, options.labels);
-  render::FigureOptions figure;
-  figure.format = render::image_format_from_name(options.format);
-  figure.width_px = options.width;
-  figure.dpi = options.dpi;
-  const auto files = render::draw_run_comparison(options.out, runs, options.columns, figure);
+  const auto files = render::draw_run_comparison(options.out, runs, options.columns,
+                                                 to_figure_options(options.figure));
   for (const auto& file : files) context.out << file.string() << '\n';
   context.out << fmt::format("{} figures written\n", files.size());
 }
@@ -48,12 +43,7 @@ void add_compare_command(CLI::App& app, const CommandContext& context) {
                       "series.csv columns to draw (default: pressure_drop, captured, "
                       "deposit_thickness)");
   command->add_option("--out", options->out, "Folder for the figures (default: comparison)");
-  command->add_option("--format", options->format, "png, svg or pdf")
-      ->check(CLI::IsMember({"png", "svg", "pdf"}));
-  command->add_option("--width", options->width, "Figure width in pixels")
-      ->check(CLI::Range(200, 10000));
-  command->add_option("--dpi", options->dpi, "Resolution (dots per inch)")
-      ->check(CLI::Range(30.0, 1200.0));
+  add_figure_options(*command, options->figure);
   command->callback([options, &context] { compare(*options, context); });
 }
 

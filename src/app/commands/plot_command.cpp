@@ -16,16 +16,12 @@ namespace {
 
 struct PlotOptions {
   std::string results;
-  std::string format = "png";
-  int width = 1200;
-  double dpi = 150;
+  FigureArguments figure;
 };
 
 void plot(const PlotOptions& options, const CommandContext& context) {
   render::RunFigureOptions figures;
-  figures.figure.format = render::image_format_from_name(options.format);
-  figures.figure.width_px = options.width;
-  figures.figure.dpi = options.dpi;
+  figures.figure = to_figure_options(options.figure);
   figures.flow_rate_unit = "m²/s";  // the filter case is 2D: per unit depth
   const auto files = render::redraw_figures(options.results, figures);
   for (const auto& file : files) context.out << file.string() << '\n';
@@ -38,12 +34,7 @@ void add_plot_command(CLI::App& app, const CommandContext& context) {
   auto options = std::make_shared<PlotOptions>();
   CLI::App* command = app.add_subcommand("plot", "Redraw the figures of a run's results folder");
   command->add_option("results", options->results, "The run's results folder")->required();
-  command->add_option("--format", options->format, "png, svg or pdf")
-      ->check(CLI::IsMember({"png", "svg", "pdf"}));
-  command->add_option("--width", options->width, "Figure width in pixels")
-      ->check(CLI::Range(200, 10000));
-  command->add_option("--dpi", options->dpi, "Resolution (dots per inch)")
-      ->check(CLI::Range(30.0, 1200.0));
+  add_figure_options(*command, options->figure);
   command->callback([options, &context] { plot(*options, context); });
 }
 

@@ -1,8 +1,7 @@
 #pragma once
 // Ghia, Ghia & Shin (1982), J. Comput. Phys. 48, 387-411, Tables I and II: centreline
 // velocities of the lid-driven cavity (lid speed 1), as transcribed in references.md §1.
-// Shared location for the app (kind cavity) and the verification tests
-// (tests/verification/fluid/ghia_tables.hpp holds the same table until it includes this one).
+// Used by the app (kind cavity) and the verification tests (tests/verification/fluid).
 
 #include <array>
 

@@ -8,10 +8,13 @@
 #include <cmath>
 #include <vector>
 
+#include "app/reference/ghia_tables.hpp"
 #include "fluid/fluid_solver.hpp"
-#include "ghia_tables.hpp"
 
 namespace frazil::fluid::testing {
+
+using app::reference::kGhiaU;
+using app::reference::kGhiaV;
 
 struct CavityResult {
   double max_du = 0.0, max_dv = 0.0;
