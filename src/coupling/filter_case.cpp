@@ -62,7 +62,6 @@ void FilterCaseParams::use_paper_mode() {
   coupling.fluid_viscosity = MixtureViscosityModel::paper;
   coupling.ergun_inertial = true;
   fluid.porous_viscosity = "mixture";
-  fluid.rhie_chow = "classic";  // the defect form diverges across its Carman–Kozeny jumps
   particles.drag = particles::DragLaw::paper;
   particles.paper_cd_cap = true;
 }
@@ -72,7 +71,6 @@ void FilterCaseParams::use_consistent_mode() {
   coupling.map_2d_to_3d = true;
   coupling.fluid_viscosity = MixtureViscosityModel::none;
   fluid.porous_viscosity = "fluid";
-  fluid.rhie_chow = "defect";
   particles.drag = particles::DragLaw::schiller_naumann;
 }
 

@@ -14,7 +14,6 @@ add_library(frazil_fluid
   pressure_corrector.cpp
   pump_curve_inlet.cpp
   rhie_chow.cpp
-  rhie_chow_classic.cpp
   simple_solver.cpp
 )
 target_link_libraries(frazil_fluid PUBLIC frazil_core frazil_mesh frazil_linalg frazil_mls PRIVATE frazil_options)

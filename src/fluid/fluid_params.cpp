@@ -36,9 +36,6 @@ void validate(const FluidParams& p) {
   if (p.algorithm != "simple" && p.algorithm != "piso") {
     throw InputError("fluid.algorithm = '" + p.algorithm + "' (valid: simple, piso)");
   }
-  if (p.rhie_chow != "defect" && p.rhie_chow != "classic") {
-    throw InputError("fluid.rhie_chow = '" + p.rhie_chow + "' (valid: defect, classic)");
-  }
   if (p.time_scheme != "bdf1" && p.time_scheme != "bdf2") {
     throw InputError("fluid.time_scheme = '" + p.time_scheme + "' (valid: bdf1, bdf2)");
   }

@@ -33,9 +33,6 @@ struct FluidParams {
   std::string porous_viscosity = "fluid";
 
   // --- coupling algorithm --------------------------------------------------------------------
-  // Face mass fluxes: "defect" (free of dt and relaxation, rhie_chow.hpp) or "classic" (the
-  // older form, stable across the paper mode's Carman–Kozeny jumps; rhie_chow_classic.cpp).
-  std::string rhie_chow = "defect";
   std::string algorithm = "simple";   // simple | piso (transient steps; steady is always SIMPLE)
   std::string time_scheme = "bdf2";   // bdf1 | bdf2 (BDF2 starts with BDF1 unless a previous
                                       // level was given by set_previous_level)

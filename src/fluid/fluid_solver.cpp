@@ -257,12 +257,7 @@ MomentumReport FluidSolver::predict_momentum(const TimeDiscretisation& td, Real 
 void FluidSolver::correct(Real alpha_p, IterationReport& report) {
   const mesh::Mesh& m = *mesh_;
   compute_hbya(m, momentum_, state_.u, h_rest_by_a_, hbya_);
-  if (params_.rhie_chow == "classic") {
-    predict_face_fluxes_classic(m, geom_, params_.density, momentum_, state_, h_rest_by_a_,
-                                prediction_);
-  } else {
-    predict_face_fluxes(m, geom_, params_.density, momentum_, state_, h_rest_by_a_, prediction_);
-  }
+  predict_face_fluxes(m, geom_, params_.density, momentum_, state_, h_rest_by_a_, prediction_);
   if (mls_flux_) {  // order >= 2: Gauss-point fluxes (mls_flux_correction.hpp)
     mls_flux_->apply(m, geom_, params_.density, h_rest_by_a_, state_.boundary, &bcs_,
                      state_.time + momentum_.time.dt, prediction_.flux);

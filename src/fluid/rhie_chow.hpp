@@ -43,10 +43,4 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& geom, Real de
                          const MomentumSystem& sys, const FluidState& state,
                          const VectorField& h_rest_by_a, FaceFluxPrediction& out);
 
-// The classic form, rho h_f . S - rho d_f [...] with d_f and c_f interpolated as ratios
-// (rhie_chow_classic.cpp): FluidParams::rhie_chow = "classic". Not free of dt and relaxation.
-void predict_face_fluxes_classic(const mesh::Mesh& mesh, const FvGeometry& geom, Real density,
-                                 const MomentumSystem& sys, const FluidState& state,
-                                 const VectorField& h_rest_by_a, FaceFluxPrediction& out);
-
 }  // namespace frazil::fluid

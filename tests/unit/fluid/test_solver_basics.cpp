@@ -66,21 +66,6 @@ TEST(FluidSolver, SteadySimpleReproducesPlugFlow) {
       1e-8);
 }
 
-// The classic Rhie–Chow form (kept for the paper-mode filter case) is a real alternative path:
-// it reproduces plug flow too, and an unknown form is an input error.
-TEST(FluidSolver, ClassicRhieChowReproducesPlugFlow) {
-  const mesh::Mesh m = channel();
-  FluidParams p;
-  p.outer_tolerance = 1e-10;
-  p.rhie_chow = "classic";
-  FluidSolver s(m, p, plug_bcs(m));
-  ASSERT_TRUE(s.solve_steady().converged);
-  for (Index c = 0; c < m.n_cells(); ++c) EXPECT_NEAR(s.velocity()[0][c], 0.5, 1e-8);
-  EXPECT_NEAR(s.flow_rate("outlet"), 0.5, 1e-8);
-  p.rhie_chow = "openfoam";
-  EXPECT_THROW(FluidSolver(m, p, plug_bcs(m)), InputError);
-}
-
 TEST(FluidSolver, PisoReproducesPlugFlow) {
   const mesh::Mesh m = channel();
   FluidParams p;
