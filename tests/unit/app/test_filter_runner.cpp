@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <regex>
 #include <set>
 
 #include "cli_harness.hpp"
@@ -41,10 +40,12 @@ std::vector<std::string> tiny_run(const fs::path& out, int steps, std::vector<st
 std::vector<double> pvd_times(const fs::path& pvd) {
   const std::string text = slurp(pvd);
   std::vector<double> times;
-  const std::regex re("timestep=\"([^\"]+)\"");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator();
-       ++it)
-    times.push_back(std::stod((*it)[1].str()));
+  // Plain string search: std::regex trips GCC 12's -Wmaybe-uninitialized under ASan.
+  const std::string key = "timestep=\"";
+  for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at)) {
+    at += key.size();
+    times.push_back(std::stod(text.substr(at, text.find('"', at) - at)));
+  }
   return times;
 }
 

@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <regex>
 
 #include "cli_harness.hpp"
 
@@ -42,9 +41,14 @@ class FluidRunners : public ::testing::Test {
   // The velocity L2 error the run logged.
   static double logged_velocity_error(const fs::path& out) {
     const std::string log = slurp(out / "log.txt");
-    std::smatch m;
-    EXPECT_TRUE(std::regex_search(log, m, std::regex("velocity L2 ([0-9.eE+-]+) m/s"))) << log;
-    return m.empty() ? NAN : std::stod(m[1].str());
+    // Plain string search: std::regex trips GCC 12's -Wmaybe-uninitialized under ASan.
+    const std::string key = "velocity L2 ";
+    const std::size_t at = log.find(key);
+    EXPECT_NE(at, std::string::npos) << log;
+    if (at == std::string::npos) return NAN;
+    const std::size_t end = log.find(" m/s", at);
+    EXPECT_NE(end, std::string::npos) << log;
+    return std::stod(log.substr(at + key.size(), end - at - key.size()));
   }
   fs::path out_;
 };
