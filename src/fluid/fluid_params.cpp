@@ -23,8 +23,8 @@ void validate(const FluidParams& p) {
           p.central_blending, "[0, 1]");
   require(p.relax_velocity > 0.0 && p.relax_velocity <= 1.0, "relax_velocity", p.relax_velocity,
           "(0, 1]");
-  require(p.relax_pressure > 0.0 && p.relax_pressure <= 1.0, "relax_pressure", p.relax_pressure,
-          "(0, 1]");
+  require(p.relax_pressure >= 0.0 && p.relax_pressure <= 1.0, "relax_pressure", p.relax_pressure,
+          "(0, 1] (or 0: the algorithm's default)");
   require(p.max_outer_iterations >= 1, "max_outer_iterations", p.max_outer_iterations, "[1, inf)");
   require(p.max_steady_iterations >= 1, "max_steady_iterations", p.max_steady_iterations,
           "[1, inf)");
@@ -33,8 +33,8 @@ void validate(const FluidParams& p) {
   require(p.non_orthogonal_correctors >= 0, "non_orthogonal_correctors",
           p.non_orthogonal_correctors, "[0, inf)");
   require(p.divergence_factor > 1.0, "divergence_factor", p.divergence_factor, "(1, inf)");
-  if (p.algorithm != "simple" && p.algorithm != "piso") {
-    throw InputError("fluid.algorithm = '" + p.algorithm + "' (valid: simple, piso)");
+  if (p.algorithm != "simple" && p.algorithm != "simplec" && p.algorithm != "piso") {
+    throw InputError("fluid.algorithm = '" + p.algorithm + "' (valid: simple, simplec, piso)");
   }
   if (p.time_scheme != "bdf1" && p.time_scheme != "bdf2") {
     throw InputError("fluid.time_scheme = '" + p.time_scheme + "' (valid: bdf1, bdf2)");
@@ -43,6 +43,11 @@ void validate(const FluidParams& p) {
     throw InputError("fluid.porous_viscosity = '" + p.porous_viscosity +
                      "' (valid: fluid, mixture)");
   }
+}
+
+Real effective_relax_pressure(const FluidParams& p) {
+  if (p.relax_pressure > 0.0) return p.relax_pressure;
+  return p.algorithm == "simplec" ? 1.0 : 0.3;
 }
 
 }  // namespace frazil::fluid

@@ -33,11 +33,18 @@ struct FluidParams {
   std::string porous_viscosity = "fluid";
 
   // --- coupling algorithm --------------------------------------------------------------------
-  std::string algorithm = "simple";   // simple | piso (transient steps; steady is always SIMPLE)
-  std::string time_scheme = "bdf2";   // bdf1 | bdf2 (BDF2 starts with BDF1 unless a previous
-                                      // level was given by set_previous_level)
-  Real relax_velocity = 0.7;          // alpha_u in (0, 1], implicit (Patankar) relaxation
-  Real relax_pressure = 0.3;          // alpha_p in (0, 1]
+  // simple | simplec | piso. simple and simplec apply to steady solves and transient steps;
+  // piso to transient steps (a steady solve with piso uses SIMPLE). simplec (Van Doormaal &
+  // Raithby 1984, simple_solver.cpp): SIMPLE with the consistent pressure-correction
+  // coefficient V/(a~ - sum_nb |a_nb|) and no pressure relaxation by default; it converges to
+  // the same discrete solution as SIMPLE in fewer iterations (docs/validation/fluid.md, cavity).
+  // Needs relax_velocity < 1 in steady solves (a~ - sum|a_nb| is floored at 1 % of a~).
+  std::string algorithm = "simple";
+  std::string time_scheme = "bdf2";  // bdf1 | bdf2 (BDF2 starts with BDF1 unless a previous
+                                     // level was given by set_previous_level)
+  Real relax_velocity = 0.7;         // alpha_u in (0, 1], implicit (Patankar) relaxation
+  // alpha_p in (0, 1], or 0 = the algorithm's default: 0.3 for simple, 1 for simplec.
+  Real relax_pressure = 0.0;
   int max_outer_iterations = 30;      // transient SIMPLE outer iterations per step, >= 1
   int max_steady_iterations = 5000;   // steady SIMPLE iterations, >= 1
   Real outer_tolerance = 1e-6;        // stop when all normalised residuals <= this, > 0
@@ -54,5 +61,8 @@ struct FluidParams {
 
 // Throws frazil::InputError naming the offending member and its allowed range.
 void validate(const FluidParams& params);
+
+// The pressure relaxation SIMPLE/SIMPLEC use: relax_pressure, or its algorithm default when 0.
+Real effective_relax_pressure(const FluidParams& params);
 
 }  // namespace frazil::fluid

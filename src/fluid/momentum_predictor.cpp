@@ -244,6 +244,14 @@ void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
   const Real alpha = in.alpha_u;
   sys.a_tilde.resize(n);
   const auto& diag = sys.matrix.diagonal_positions();
+  sys.consistent = prm.algorithm == "simplec";
+  sys.neighbour_sum.assign(n, 0.0);
+  const auto off = sys.matrix.row_offsets();
+  for (Index c = 0; c < nc; ++c) {
+    for (Index k = off[c]; k < off[c + 1]; ++k) {
+      if (k != diag[c]) sys.neighbour_sum[c] += std::abs(vals[k]);
+    }
+  }
   for (Index c = 0; c < nc; ++c) {
     sys.a_tilde[c] = a[c] / alpha;
     vals[diag[c]] = sys.a_tilde[c];

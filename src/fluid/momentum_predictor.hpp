@@ -30,6 +30,7 @@
 // The parts of b are kept apart (rest / old-time / relaxation) because the Rhie–Chow
 // interpolation (rhie_chow.hpp) treats the last two with stored face fluxes (method.md §2.3).
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -52,10 +53,24 @@ struct MomentumSystem {
   std::array<std::vector<Real>, 3> rhs_time;    // rho V/dt (beta1 u^n + beta2 u^(n-1))
   std::array<std::vector<Real>, 3> rhs_relax;   // (1 - alpha) a~_i u^(m-1)
   std::vector<Real> time_coeff;                 // rho V / dt (0 when steady)
+  std::vector<Real> neighbour_sum;              // sum_nb |a_nb| per cell (SIMPLEC)
   TimeDiscretisation time;
   Real alpha = 1.0;
+  // SIMPLEC (Van Doormaal & Raithby 1984, FluidParams::algorithm = "simplec"): the pressure
+  // correction uses the consistent coefficient V / (a~ - sum_nb |a_nb|) instead of V / a~.
+  bool consistent = false;
   // Component diagonal a~_i = a_tilde + diag_extra[i].
   Real diag(int i, Index c) const { return a_tilde[c] + diag_extra[i][c]; }
+  // Consistent diagonal a~_i - sum_nb |a_nb| (SIMPLEC), floored at kConsistentFloor a~_i: with
+  // alpha_u -> 1 and no time term it tends to the net outflow of the cell, which may vanish.
+  static constexpr Real kConsistentFloor = 1e-2;
+  Real consistent_diag(int i, Index c) const {
+    const Real a = diag(i, c);
+    return std::max(a - neighbour_sum[c], kConsistentFloor * a);
+  }
+  Real consistent_diag(Index c) const {
+    return std::max(a_tilde[c] - neighbour_sum[c], kConsistentFloor * a_tilde[c]);
+  }
 };
 
 struct MomentumInputs {

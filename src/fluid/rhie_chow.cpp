@@ -62,6 +62,10 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
     out.p_coeff[f] = rho * df * g.coeff[f];
     out.flux[f] = rho * uf.dot(s) - out.p_coeff[f] * (st.p[N] - st.p[P]) + rho * df * gp.dot(e) +
                   memory(f, tc_f / a_f);
+    if (sys.consistent) {  // SIMPLEC: p' coefficient rho V_f / (a~ - sum |a_nb|)_f |S|^2/(d.S)
+      const Real ac_f = w * sys.consistent_diag(P) + (1.0 - w) * sys.consistent_diag(N);
+      out.p_coeff[f] = rho * v_f / ac_f * g.coeff[f];
+    }
   }
   for (Index f = ni; f < nf; ++f) {
     const auto fb = static_cast<std::size_t>(f - ni);
@@ -81,6 +85,9 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
         const Vec3 e = s - g.t_vec[f];
         out.d_face[f] = df;
         out.p_coeff[f] = fixed ? rho * df * g.coeff[f] : 0.0;
+        if (fixed && sys.consistent) {
+          out.p_coeff[f] = rho * mesh.cell_volume(P) / sys.consistent_diag(P) * g.coeff[f];
+        }
         out.flux[f] = rho * ustar[P].dot(s) - rho * df * g.coeff[f] * (pb - st.p[P]) +
                       rho * df * st.grad_p[P].dot(e) +
                       memory(f, sys.time_coeff[P] / sys.a_tilde[P]);

@@ -1,6 +1,14 @@
 // SIMPLE (Patankar & Spalding 1972) on the collocated grid, method.md §2.5:
 //   1 momentum predictor  2 Rhie–Chow fluxes  3 p' solve  4 correct F, u, p  5 residuals.
 // Transient SIMPLE repeats 1-5 within a time step until the residuals reach outer_tolerance.
+//
+// SIMPLEC (Van Doormaal & Raithby 1984; algorithm = "simplec"): the velocity correction keeps
+// the neighbour corrections to first order, u'_P ~ sum_nb |a_nb| u'_P / a~, so
+//   u'_P = -V / (a~ - sum_nb |a_nb|) grad p'_P,   F'_f = -rho V_f / (a~ - sum |a_nb|)_f ...
+// (MomentumSystem::consistent_diag; the p' operator coefficient in rhie_chow.cpp) and the
+// pressure takes the full correction (relax_pressure = 1 unless given). Only the correction
+// changes: the predicted flux F* (rhie_chow.hpp) keeps D_f = V_f/a~_f, and p' -> 0 at
+// convergence, so SIMPLE and SIMPLEC converge to the same discrete solution.
 #include <string>
 
 #include "core/error.hpp"
@@ -14,7 +22,19 @@ IterationReport FluidSolver::simple_iteration(const TimeDiscretisation& td) {
   it.momentum_residual = mr.residual;
   it.momentum_iterations = mr.iterations;
   it.linear_solvers_converged = mr.converged;
-  correct(params_.relax_pressure, it);  // 2-4
+  const bool simplec = params_.algorithm == "simplec";
+  correct(effective_relax_pressure(params_), it);  // 2-4
+  if (simplec) {
+    // correct() applied u' = -(V/a~_i) grad p'; SIMPLEC's is -(V/(a~_i - sum|a_nb|)) grad p'.
+    const mesh::Mesh& m = *mesh_;
+    for (int i = 0; i < m.dim(); ++i) {
+      for (Index c = 0; c < m.n_cells(); ++c) {
+        const Real v = m.cell_volume(c);
+        const Real extra = v / momentum_.consistent_diag(i, c) - v / momentum_.diag(i, c);
+        state_.u[i][c] -= extra * grad_p_prime_[c][i];
+      }
+    }
+  }
   return it;
 }
 

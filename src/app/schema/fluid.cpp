@@ -33,9 +33,12 @@ void declare_fluid(config::Schema& schema) {
       .positive()
       .default_value(5000)
       .doc("Steady SIMPLE iterations, at most (fluid.steady = true).");
-  s.enumeration("algorithm", {"simple", "piso"})
+  s.enumeration("algorithm", {"simple", "simplec", "piso"})
       .default_value("simple")
-      .doc("Pressure-velocity coupling of a time step: transient SIMPLE or PISO.");
+      .doc(
+          "Pressure-velocity coupling: SIMPLE, SIMPLEC (consistent pressure-correction "
+          "coefficient, Van Doormaal & Raithby 1984; steady or transient, usually with "
+          "relax_pressure = 1) or PISO (transient only; a steady solve then uses SIMPLE).");
   s.enumeration("time_scheme", {"bdf1", "bdf2"})
       .default_value("bdf1")
       .doc("Time discretisation: backward Euler (bdf1) or second-order backward (bdf2).");
@@ -47,7 +50,7 @@ void declare_fluid(config::Schema& schema) {
       .greater_than(0.0)
       .max(1.0)
       .default_value(0.3)
-      .doc("Under-relaxation of the pressure correction.");
+      .doc("Under-relaxation of the pressure correction (SIMPLEC: 1 is the usual value).");
 }
 
 }  // namespace frazil::app::schema

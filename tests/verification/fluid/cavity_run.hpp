@@ -5,7 +5,9 @@
 // interpolated with cubic Lagrange polynomials at Ghia's coordinates.
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "app/reference/ghia_tables.hpp"
@@ -20,6 +22,24 @@ struct CavityResult {
   double max_du = 0.0, max_dv = 0.0;
   int iterations = 0;
   bool converged = false;
+  double seconds = 0.0;           // wall time of solve_steady()
+  std::vector<double> u, v, p;    // cell fields (for solution-to-solution comparisons)
+  std::vector<double> residuals;  // max normalised residual per outer iteration
+};
+
+// One cavity run. relax_p <= 0: the algorithm's default pressure relaxation (FluidParams).
+struct CavitySetup {
+  Index n = 64;
+  double re = 100.0;
+  int order = 1;  // FluidParams::order (MLS degree)
+  std::string algorithm = "simple";
+  bool triangles = false;
+  double relax_u = 0.8;
+  double relax_p = 0.3;
+  double tolerance = 1e-7;  // outer (normalised residual) tolerance
+  double momentum_tolerance = 1e-6;
+  double pressure_tolerance = 1e-6;
+  int max_iterations = 20000;
 };
 
 // Cubic Lagrange interpolation in a sorted (x, y) table.
@@ -38,28 +58,37 @@ inline double cubic_at(const std::vector<double>& x, const std::vector<double>& 
   return s;
 }
 
-inline CavityResult run_cavity(Index n, double re, bool triangles = false, double relax_u = 0.8,
-                               double relax_p = 0.3, double tolerance = 1e-7) {
-  const mesh::Mesh m = mesh::make_channel_2d({1.0, 1.0, n, n, 1.0, triangles, std::nullopt});
+inline CavityResult run_cavity(const CavitySetup& cs) {
+  const Index n = cs.n;
+  const double re = cs.re;
+  const mesh::Mesh m = mesh::make_channel_2d({1.0, 1.0, n, n, 1.0, cs.triangles, std::nullopt});
   FluidParams prm;
   prm.density = 1.0;
   prm.viscosity = 1.0 / re;
-  prm.relax_velocity = relax_u;
-  prm.relax_pressure = relax_p;
-  prm.outer_tolerance = tolerance;
-  prm.max_steady_iterations = 20000;
-  prm.momentum_solver.rel_tolerance = 1e-6;
-  prm.pressure_solver.rel_tolerance = 1e-6;
+  prm.order = cs.order;
+  prm.algorithm = cs.algorithm;
+  prm.relax_velocity = cs.relax_u;
+  if (cs.relax_p > 0.0) prm.relax_pressure = cs.relax_p;
+  prm.outer_tolerance = cs.tolerance;
+  prm.max_steady_iterations = cs.max_iterations;
+  prm.momentum_solver.rel_tolerance = cs.momentum_tolerance;
+  prm.pressure_solver.rel_tolerance = cs.pressure_tolerance;
   BoundaryConditions bcs(m);
   bcs.set("inlet", PatchBc::no_slip_wall());
   bcs.set("outlet", PatchBc::no_slip_wall());
   bcs.set("bottom", PatchBc::no_slip_wall());
   bcs.set("top", PatchBc::moving_wall(Vec3(1.0, 0.0, 0.0)));
   FluidSolver s(m, prm, bcs);
+  const auto t0 = std::chrono::steady_clock::now();
   const StepReport r = s.solve_steady();
   CavityResult out;
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.iterations = r.outer_iterations;
+  for (const IterationReport& it : r.iterations) out.residuals.push_back(it.max_residual(2));
   out.converged = r.converged;
+  out.u.assign(s.velocity()[0].begin(), s.velocity()[0].end());
+  out.v.assign(s.velocity()[1].begin(), s.velocity()[1].end());
+  out.p.assign(s.pressure().begin(), s.pressure().end());
   // Centreline profiles: average of the cells whose centroids straddle the line (quads: exact
   // midpoint interpolation; triangles: inverse-distance of the nearest cells in a thin band).
   const double h = 1.0 / static_cast<double>(n);
@@ -100,6 +129,18 @@ inline CavityResult run_cavity(Index n, double re, bool triangles = false, doubl
         std::max(out.max_dv, std::abs(cubic_at(xv, yv, g.coord) - (high ? g.re1000 : g.re100)));
   }
   return out;
+}
+
+inline CavityResult run_cavity(Index n, double re, bool triangles = false, double relax_u = 0.8,
+                               double relax_p = 0.3, double tolerance = 1e-7) {
+  CavitySetup cs;
+  cs.n = n;
+  cs.re = re;
+  cs.triangles = triangles;
+  cs.relax_u = relax_u;
+  cs.relax_p = relax_p;
+  cs.tolerance = tolerance;
+  return run_cavity(cs);
 }
 
 }  // namespace frazil::fluid::testing

@@ -1,20 +1,32 @@
-// Lid-driven cavity, Re = 100, against Ghia, Ghia & Shin (1982) Tables I-II (references.md §1).
-// Gate (fluid issue): max |u - u_Ghia| <= 0.01 on 64^2; asserted here for the order-1 path
-// (the issue's gate is for order >= 2, not available until src/mls is wired). Also: the
-// converged steady solution does not depend on the under-relaxation (method.md §2.3 test).
+// Lid-driven cavity against Ghia, Ghia & Shin (1982) Tables I-II (references.md §1).
+// Gates (fluid issue #6): max |u - u_Ghia| and max |v - v_Ghia| <= 0.01 at Re = 100 on 64^2 and
+// <= 0.02 at Re = 1000 on 128^2 for order >= 2 (FluidParams::order = 2, MLS quadratic), lid
+// speed 1; the order-1 baseline is also held to 0.01 at Re = 100. Also: the converged steady
+// solution depends neither on the under-relaxation (method.md §2.3) nor on the coupling
+// algorithm (SIMPLE vs SIMPLEC, simple_solver.cpp).
+//
+// The table of docs/validation/fluid.md (cavity rows) is printed by the disabled test
+// CavityTable.DISABLED_Print (see there for the command and the environment variables).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 
 #include "cavity_run.hpp"
 
 namespace frazil::fluid {
 namespace {
 
+void print(const char* what, const testing::CavityResult& r) {
+  std::printf("%s: max|du| = %.4f, max|dv| = %.4f, %d iterations, %.1f s\n", what, r.max_du,
+              r.max_dv, r.iterations, r.seconds);
+}
+
 TEST(CavityRe100, Order1Quads64MatchesGhia) {
   const testing::CavityResult r = testing::run_cavity(64, 100.0);
-  std::printf("cavity Re=100 64^2 order 1: max|du| = %.4f, max|dv| = %.4f, %d iterations\n",
-              r.max_du, r.max_dv, r.iterations);
+  print("cavity Re=100 64^2 order 1 SIMPLE", r);
   EXPECT_TRUE(r.converged);
   EXPECT_LE(r.max_du, 0.01);
   EXPECT_LE(r.max_dv, 0.01);
@@ -28,6 +40,115 @@ TEST(CavityRe100, ConvergedSolutionIndependentOfRelaxation) {
   // Same discrete solution: the Ghia deviations agree to the outer tolerance level.
   EXPECT_NEAR(a.max_du, b.max_du, 1e-7);
   EXPECT_NEAR(a.max_dv, b.max_dv, 1e-7);
+}
+
+// SIMPLEC changes only the pressure-correction coefficient: p' -> 0 at convergence, so it must
+// reach the same discrete solution as SIMPLE (cell velocities compared, not only the profiles).
+TEST(CavitySimplec, ConvergesToTheSimpleSolution) {
+  testing::CavitySetup cs;
+  cs.n = 24;
+  cs.re = 100.0;
+  cs.tolerance = 1e-11;
+  cs.momentum_tolerance = 1e-8;
+  cs.pressure_tolerance = 1e-8;
+  const testing::CavityResult a = testing::run_cavity(cs);
+  cs.algorithm = "simplec";
+  cs.relax_p = 0.0;  // SIMPLEC default: 1
+  const testing::CavityResult b = testing::run_cavity(cs);
+  print("cavity Re=100 24^2 order 1 SIMPLE", a);
+  print("cavity Re=100 24^2 order 1 SIMPLEC", b);
+  ASSERT_TRUE(a.converged);
+  ASSERT_TRUE(b.converged);
+  double du = 0.0;
+  for (std::size_t c = 0; c < a.u.size(); ++c) {
+    du = std::max({du, std::abs(a.u[c] - b.u[c]), std::abs(a.v[c] - b.v[c])});
+  }
+  std::printf("max cell |u_SIMPLE - u_SIMPLEC| = %.2e\n", du);
+  EXPECT_LE(du, 1e-7);
+}
+
+TEST(CavityRe100, Order2Quads64MatchesGhia) {
+  testing::CavitySetup cs;
+  cs.n = 64;
+  cs.re = 100.0;
+  cs.order = 2;
+  cs.algorithm = "simplec";
+  cs.relax_p = 0.0;
+  const testing::CavityResult r = testing::run_cavity(cs);
+  print("cavity Re=100 64^2 order 2 SIMPLEC", r);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LE(r.max_du, 0.01);
+  EXPECT_LE(r.max_dv, 0.01);
+}
+
+TEST(CavityRe1000, Order2Quads128MatchesGhia) {
+  testing::CavitySetup cs;
+  cs.n = 128;
+  cs.re = 1000.0;
+  cs.order = 2;
+  cs.algorithm = "simplec";
+  cs.relax_p = 0.0;
+  const testing::CavityResult r = testing::run_cavity(cs);
+  print("cavity Re=1000 128^2 order 2 SIMPLEC", r);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LE(r.max_du, 0.02);
+  EXPECT_LE(r.max_dv, 0.02);
+}
+
+double env_or(const char* name, double fallback) {
+  const char* v = std::getenv(name);
+  return v != nullptr ? std::atof(v) : fallback;
+}
+
+// Prints the cavity rows of docs/validation/fluid.md:
+//   OMP_NUM_THREADS=1 build/<dir>/tests/verification/fluid/test_fluid_verification
+//       --gtest_filter='CavityTable.*' --gtest_also_run_disabled_tests      (one command line)
+// Environment (optional): CAVITY_RE, CAVITY_N, CAVITY_ORDER (one case instead of the table),
+// CAVITY_ALGORITHM (simple | simplec, default simplec), CAVITY_RELAX_U, CAVITY_RELAX_P,
+// CAVITY_MAX_ITERATIONS, CAVITY_TOLERANCE (outer), CAVITY_MOMENTUM_TOLERANCE,
+// CAVITY_PRESSURE_TOLERANCE (relative linear-solver tolerances).
+TEST(CavityTable, DISABLED_Print) {
+  const char* algo = std::getenv("CAVITY_ALGORITHM");
+  const std::string algorithm = algo != nullptr ? algo : "simplec";
+  std::vector<double> res{100.0, 1000.0};
+  std::vector<Index> ns{32, 64, 128};
+  std::vector<int> orders{1, 2, 3};
+  if (std::getenv("CAVITY_RE") != nullptr) res = {env_or("CAVITY_RE", 100.0)};
+  if (std::getenv("CAVITY_N") != nullptr) ns = {static_cast<Index>(env_or("CAVITY_N", 64))};
+  if (std::getenv("CAVITY_ORDER") != nullptr)
+    orders = {static_cast<int>(env_or("CAVITY_ORDER", 1))};
+  std::printf(
+      "| Re | order | mesh | max\\|u - u_Ghia\\| | max\\|v - v_Ghia\\| | iterations | s |\n");
+  for (const double re : res) {
+    for (const int order : orders) {
+      for (const Index n : ns) {
+        testing::CavitySetup cs;
+        cs.n = n;
+        cs.re = re;
+        cs.order = order;
+        cs.algorithm = algorithm;
+        cs.relax_u = env_or("CAVITY_RELAX_U", 0.8);
+        cs.relax_p = env_or("CAVITY_RELAX_P", algorithm == "simplec" ? 0.0 : 0.3);
+        cs.max_iterations = static_cast<int>(env_or("CAVITY_MAX_ITERATIONS", 20000));
+        cs.tolerance = env_or("CAVITY_TOLERANCE", cs.tolerance);
+        cs.momentum_tolerance = env_or("CAVITY_MOMENTUM_TOLERANCE", cs.momentum_tolerance);
+        cs.pressure_tolerance = env_or("CAVITY_PRESSURE_TOLERANCE", cs.pressure_tolerance);
+        try {
+          const testing::CavityResult r = testing::run_cavity(cs);
+          if (std::getenv("CAVITY_HISTORY") != nullptr) {
+            for (std::size_t k = 0; k < r.residuals.size(); k += r.residuals.size() / 20 + 1) {
+              std::printf("  iteration %zu: residual %.3e\n", k + 1, r.residuals[k]);
+            }
+          }
+          std::printf("| %.0f | %d | %d² | %.4f | %.4f | %d%s | %.1f |\n", re, order, n, r.max_du,
+                      r.max_dv, r.iterations, r.converged ? "" : " (not converged)", r.seconds);
+        } catch (const std::exception& e) {
+          std::printf("| %.0f | %d | %d² | – | – | diverged: %s | – |\n", re, order, n, e.what());
+        }
+        std::fflush(stdout);
+      }
+    }
+  }
 }
 
 }  // namespace
