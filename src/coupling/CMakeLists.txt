@@ -5,6 +5,7 @@ add_library(frazil_coupling
   smoothing.cpp
   solid_fraction.cpp
   interpolation.cpp
+  mls_interpolation.cpp
   drag_adapter.cpp
   momentum_exchange.cpp
   injection.cpp
@@ -14,5 +15,5 @@ add_library(frazil_coupling
   deposit_monitor.cpp
   filter_case.cpp
 )
-target_link_libraries(frazil_coupling PUBLIC frazil_core frazil_mesh frazil_fluid frazil_particles
+target_link_libraries(frazil_coupling PUBLIC frazil_core frazil_mesh frazil_fluid frazil_mls frazil_particles
                       PRIVATE frazil_options)

@@ -11,12 +11,28 @@ namespace frazil::coupling {
 
 InterpolationKind interpolation_from_name(std::string_view name) {
   if (name == "taylor") return InterpolationKind::taylor;
+  if (name == "mls") return InterpolationKind::mls;
   if (name == "host_cell") return InterpolationKind::host_cell;
-  throw InputError("unknown interpolation '" + std::string(name) + "'; valid: taylor, host_cell");
+  throw InputError("unknown interpolation '" + std::string(name) +
+                   "'; valid: taylor, mls, host_cell");
 }
 
-VelocityInterpolator::VelocityInterpolator(const mesh::Mesh& mesh, InterpolationKind kind)
+std::string_view interpolation_name(InterpolationKind kind) {
+  switch (kind) {
+    case InterpolationKind::taylor:
+      return "taylor";
+    case InterpolationKind::mls:
+      return "mls";
+    case InterpolationKind::host_cell:
+      return "host_cell";
+  }
+  return "taylor";
+}
+
+VelocityInterpolator::VelocityInterpolator(const mesh::Mesh& mesh, InterpolationKind kind,
+                                           const MlsInterpolationOptions& mls)
     : mesh_(&mesh), kind_(kind) {
+  if (kind == InterpolationKind::mls) mls_ = std::make_unique<MlsPointInterpolator>(mesh, mls);
   const Index n = mesh.n_cells();
   inv_moment_.assign(static_cast<std::size_t>(n), Mat3::Zero());
   grad_.assign(static_cast<std::size_t>(n), Mat3::Zero());
@@ -73,6 +89,7 @@ void VelocityInterpolator::update(const fluid::VectorField& u) {
 Vec3 VelocityInterpolator::at(const Vec3& x, Index host) const {
   const auto h = static_cast<std::size_t>(host);
   if (kind_ == InterpolationKind::host_cell) return u_[h];
+  if (kind_ == InterpolationKind::mls) return mls_->at(x, host, u_);
   return u_[h] + grad_[h] * (x - mesh_->cell_centroid(host));
 }
 

@@ -6,3 +6,5 @@ frazil_add_test(NAME test_coupling_injection LABEL unit
   SOURCES test_coupling_injection.cpp LIBS frazil_coupling)
 frazil_add_test(NAME test_coupling_exchange LABEL unit
   SOURCES test_coupling_exchange.cpp LIBS frazil_coupling)
+frazil_add_test(NAME test_coupling_interpolation LABEL unit
+  SOURCES test_coupling_interpolation.cpp LIBS frazil_coupling)
