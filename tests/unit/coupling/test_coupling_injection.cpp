@@ -1,8 +1,14 @@
 // Injection (issue 8 §5): rate by ice-volume concentration, radii in range, no overlap,
-// reproducible with a seed; reproducible distributions (random.hpp).
+// reproducible with a seed; reproducible distributions (random.hpp); log-normal radii follow
+// their law (median, geometric standard deviation, Kolmogorov-Smirnov against the exact CDF),
+// truncated to [r_min, r_max] by rejection as injection.hpp states.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <functional>
+#include <vector>
 
 #include "core/error.hpp"
 #include "coupling/injection.hpp"
@@ -102,6 +108,124 @@ TEST(Injection, ReproducibleWithSeed) {
     EXPECT_EQ(pa[i].radius, pb[i].radius);
   }
   EXPECT_NE(pa[0].radius, pc[0].radius);
+}
+
+// Radii of the first n particles injected with distribution log-normal: a wide inlet and slab
+// (1 m x 1 m for ~200 um particles) so placements never collide, fed in steps of ~100.
+std::vector<Real> log_normal_radii(Real median, Real sigma, Real r_min, Real r_max, std::size_t n) {
+  InjectionParams p;
+  p.distribution = RadiusDistribution::log_normal;
+  p.log_normal_median = median;
+  p.log_normal_sigma = sigma;
+  p.r_min = r_min;
+  p.r_max = r_max;
+  p.cross_lo = Vec3(0, 0, 0);
+  p.cross_hi = Vec3(0, 1, 0);
+  p.slab_thickness = 1;
+  p.ice_density = 1000;
+  // ~100 particles of ice area 0.5 pi median^2 per step of 1 s.
+  p.mass_rate = 100 * p.ice_density * 0.5 * 3.14159265358979323846 * median * median;
+  Injector inj(p, 2);
+  std::vector<Real> r;
+  const std::vector<Vec3> none;
+  const std::vector<Real> nr;
+  for (int s = 0; r.size() < n && s < 100000; ++s)
+    for (const NewParticle& np : inj.inject(s, 1.0, 0.0, none, nr)) r.push_back(np.radius);
+  EXPECT_EQ(inj.deferred(), 0);
+  r.resize(std::min(r.size(), n));
+  return r;
+}
+
+// Log-normal CDF, optionally truncated to [a, b].
+Real log_normal_cdf(Real r, Real median, Real sigma) {
+  return 0.5 * std::erfc(-std::log(r / median) / (sigma * std::sqrt(2.0)));
+}
+
+// Kolmogorov-Smirnov statistic D_n = sup |F_n - F| of the sample against the CDF F.
+Real ks_statistic(std::vector<Real> x, const std::function<Real(Real)>& cdf) {
+  std::sort(x.begin(), x.end());
+  const auto n = static_cast<Real>(x.size());
+  Real d = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const Real f = cdf(x[i]);
+    d = std::max({d, static_cast<Real>(i + 1) / n - f, f - static_cast<Real>(i) / n});
+  }
+  return d;
+}
+
+// Asymptotic 1 % critical value of D_n (Kolmogorov distribution: K(1.6276) = 0.99).
+Real ks_critical_1pct(std::size_t n) {
+  return 1.6276 / std::sqrt(static_cast<Real>(n));
+}
+
+TEST(Injection, LogNormalRadiiFollowTheLaw) {
+  const Real median = 200e-6, sigma = 0.2;
+  const std::size_t n = 10000;
+  // r_min, r_max 11.5 sigma away from the median: the truncation removes ~1e-30 of the mass.
+  const std::vector<Real> r = log_normal_radii(median, sigma, 2e-5, 2e-3, n);
+  ASSERT_EQ(r.size(), n);
+  std::vector<Real> lr(n);
+  for (std::size_t i = 0; i < n; ++i) lr[i] = std::log(r[i]);
+  // Median: the sample median of ln r has standard deviation sigma sqrt(pi / (2 n)) = 2.5e-3;
+  // tolerance 4 of them.
+  std::vector<Real> sorted = lr;
+  std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+  const Real tol_median = 4 * sigma * std::sqrt(3.14159265358979323846 / (2.0 * n));
+  EXPECT_NEAR(sorted[n / 2], std::log(median), tol_median);
+  // Geometric standard deviation exp(s), s the standard deviation of ln r: s has standard
+  // deviation sigma / sqrt(2 (n - 1)) = 1.4e-3; tolerance 4 of them (on ln GSD = s).
+  Real mean = 0;
+  for (Real v : lr) mean += v / static_cast<Real>(n);
+  Real var = 0;
+  for (Real v : lr) var += (v - mean) * (v - mean) / static_cast<Real>(n - 1);
+  const Real s = std::sqrt(var);
+  EXPECT_NEAR(s, sigma, 4 * sigma / std::sqrt(2.0 * (n - 1)));
+  EXPECT_NEAR(std::exp(s), std::exp(sigma), 4 * std::exp(sigma) * sigma / std::sqrt(2.0 * (n - 1)));
+  // Kolmogorov-Smirnov against the exact CDF, below the 1 % critical value 0.0163 ...
+  const Real d = ks_statistic(r, [&](Real x) { return log_normal_cdf(x, median, sigma); });
+  EXPECT_LT(d, ks_critical_1pct(n));
+  // ... which has the power to reject a law with sigma 0.25 (D ~ 0.048 expected).
+  const Real d_wrong = ks_statistic(r, [&](Real x) { return log_normal_cdf(x, median, 0.25); });
+  EXPECT_GT(d_wrong, ks_critical_1pct(n));
+  std::printf(
+      "  n = %zu: median %.4g m (set %.4g), GSD %.5f (set %.5f), KS D = %.4f "
+      "(1 %% critical %.4f; against sigma 0.25: %.4f)\n",
+      n, std::exp(sorted[n / 2]), median, std::exp(s), std::exp(sigma), d, ks_critical_1pct(n),
+      d_wrong);
+}
+
+TEST(Injection, LogNormalRadiiAreTruncatedToTheRange) {
+  // injection.hpp: truncated to [r_min, r_max] by rejection, i.e. the law conditioned on the
+  // range (not clipped onto its ends: no atoms at r_min, r_max).
+  const Real median = 200e-6, sigma = 0.2, a = 180e-6, b = 230e-6;
+  const std::size_t n = 10000;
+  const std::vector<Real> r = log_normal_radii(median, sigma, a, b, n);
+  ASSERT_EQ(r.size(), n);
+  std::size_t at_ends = 0;
+  for (Real x : r) {
+    EXPECT_GE(x, a);
+    EXPECT_LE(x, b);
+    if (x == a || x == b) ++at_ends;
+  }
+  EXPECT_EQ(at_ends, 0u);
+  const Real fa = log_normal_cdf(a, median, sigma), fb = log_normal_cdf(b, median, sigma);
+  const Real d =
+      ks_statistic(r, [&](Real x) { return (log_normal_cdf(x, median, sigma) - fa) / (fb - fa); });
+  EXPECT_LT(d, ks_critical_1pct(n));
+  // The untruncated law is rejected (its CDF is fa = 0.30 at r_min).
+  const Real d_full = ks_statistic(r, [&](Real x) { return log_normal_cdf(x, median, sigma); });
+  EXPECT_GT(d_full, ks_critical_1pct(n));
+  std::printf("  truncated to [%.3g, %.3g]: KS D = %.4f (untruncated law: %.4f)\n", a, b, d,
+              d_full);
+}
+
+TEST(Injection, LogNormalWithoutMassInTheRangeIsAnError) {
+  InjectionParams p = channel_inlet();
+  p.distribution = RadiusDistribution::log_normal;
+  p.log_normal_median = 1e-3;  // 1 mm median, sigma 0.2: P(r <= 250 um) ~ 1e-12
+  EXPECT_THROW(Injector(p, 2), InputError);
+  EXPECT_EQ(radius_distribution_from_name("log_normal"), RadiusDistribution::log_normal);
+  EXPECT_THROW(radius_distribution_from_name("gamma"), InputError);
 }
 
 TEST(Injection, BadInputIsAnError) {
