@@ -5,3 +5,6 @@ frazil_add_test(NAME test_fluid_verification LABEL verification
 frazil_add_test(NAME test_fluid_kovasznay_mls LABEL verification
   SOURCES test_kovasznay_mls.cpp
   LIBS frazil_fluid)
+frazil_add_test(NAME test_fluid_manufactured_3d LABEL verification
+  SOURCES test_manufactured_3d.cpp
+  LIBS frazil_fluid)

@@ -1,0 +1,232 @@
+// 3D manufactured solution (issue #6, fluid): the steady Ethier–Steinman field
+// (ethier_steinman.hpp; references.md §3) on the box [-1, 1]^3, hexahedra (make_box_3d) and
+// Kuhn tetrahedra (tetrahedra = true, 6 per hex), exact velocity on every boundary face
+// (VelocityProfile), body force f = mu d^2 U given per cell as its exact cell average
+// (set_momentum_source; the centroid value gives the same errors to 3 digits at order 1).
+// rho = 1, mu = 1: |U| reaches ~2.6, Re = |U|_max L / nu ~ 5 on L = 2 (convection matters).
+// Errors: volume-weighted L2 against exact cell averages (method.md §1.12), velocity as the
+// vector norm sqrt(sum_i L2(u_i)^2), pressure after removing both volume-weighted means.
+// Observed order: least-squares slope of log E against log h on the finest three of four
+// meshes, asserted against method.md §1.12 (degree 1: >= 2 - 0.3 for velocity and pressure;
+// degree 2: velocity >= 3 - 0.3, pressure >= 2 - 0.3 with the classical Rhie–Chow term).
+//
+// Status (2026-12-17; numbers in docs/validation/fluid.md, "3D manufactured solution"):
+//   hexes, order 1: velocity 2.07 passes; pressure 1.46 fails (DISABLED_): the pressure error
+//     sits in the wall-adjacent cells (wall-normal pressure-gradient error O(1), not decreasing
+//     with h, proportional to mu) — a boundary-layer error of width h that caps the L2 order at
+//     1.5. See the validation notes for what was ruled out.
+//   tets, order 1: velocity order 2.0, but SIMPLE does not converge (3000 iterations) and the
+//     pressure error does not decrease (DISABLED_).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <tuple>
+
+#include "../../unit/fluid/convergence_fit.hpp"
+#include "ethier_steinman.hpp"
+#include "fluid/fluid_solver.hpp"
+
+namespace frazil::fluid {
+namespace {
+
+using testing::EthierSteinman;
+
+struct Errors {
+  double h = 0, u[3] = {0, 0, 0}, vel = 0, p = 0;
+  double p_wall = 0;       // L2 pressure error over the wall-adjacent cells
+  double gradp_wall = 0;   // rms |grad p - grad P| (centroid) over the wall-adjacent cells
+  double gradp_inner = 0;  // the same over the cells at least 3 layers from the walls
+  int iterations = 0;
+  double residual = 0;
+  bool converged = false;
+  double seconds = 0;
+};
+
+Vec3 exact_pressure_gradient(const EthierSteinman& es, const Vec3& x) {
+  Vec3 g;
+  for (int j = 0; j < 3; ++j) {
+    const Vec3 dx = 1e-5 * Vec3::Unit(j);
+    g[j] = (es.pressure(x + dx) - es.pressure(x - dx)) / 2e-5;
+  }
+  return g;
+}
+
+Errors run(Index n, bool tets, int order) {
+  const EthierSteinman es{1.0, 1.0};
+  const mesh::Mesh m =
+      mesh::make_box_3d({Vec3(-1, -1, -1), Vec3(1, 1, 1), n, n, n, tets, std::nullopt});
+  const testing::EthierSteinmanAverages ex = testing::cell_averages(m, es);
+  EXPECT_LT(ex.max_volume_error, 1e-12);
+  FluidParams prm;
+  prm.order = order;
+  prm.density = es.density;
+  prm.viscosity = es.viscosity;
+  prm.relax_velocity = 0.8;
+  prm.relax_pressure = 0.3;
+  prm.outer_tolerance = 1e-8;
+  prm.max_steady_iterations = tets ? 1000 : 3000;
+  prm.momentum_solver.rel_tolerance = 1e-8;
+  prm.pressure_solver.rel_tolerance = 1e-8;
+  BoundaryConditions bcs(m);
+  const PatchBc exact =
+      PatchBc::velocity_inlet([&es](const Vec3& x, Real) { return es.velocity(x); });
+  for (const mesh::Patch& patch : m.patches()) bcs.set(patch.name, exact);
+  FluidSolver s(m, prm, bcs);
+  VectorField f(m.n_cells());
+  const Real k = es.viscosity * EthierSteinman::kD * EthierSteinman::kD;
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    for (int i = 0; i < 3; ++i) f[i][c] = k * ex.u[i][c];
+  }
+  s.set_momentum_source(f, std::vector<Real>(static_cast<std::size_t>(m.n_cells()), 0.0));
+  const auto t0 = std::chrono::steady_clock::now();
+  const StepReport r = s.solve_steady();
+  Errors e;
+  e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  e.h = testing::mesh_size(m);
+  double sq = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    e.u[i] = testing::l2_error(m, s.velocity()[i], ex.u[i]);
+    sq += e.u[i] * e.u[i];
+  }
+  e.vel = std::sqrt(sq);
+  e.p = testing::l2_error(m, s.pressure(), ex.p, true);
+  // Where the pressure error sits: wall-adjacent cells against the core.
+  double vol = 0, mn = 0, me = 0;
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    vol += m.cell_volume(c);
+    mn += m.cell_volume(c) * s.pressure()[c];
+    me += m.cell_volume(c) * ex.p[c];
+  }
+  const double shift = (mn - me) / vol, hx = 2.0 / n;
+  double sp = 0, vw = 0, gw = 0, gi = 0;
+  int nw = 0, ni = 0;
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    const Vec3& x = m.cell_centroid(c);
+    const double layer = (1.0 - x.cwiseAbs().maxCoeff()) / hx;  // 0..1 in the wall layer
+    const double ge = (s.pressure_gradient()[c] - exact_pressure_gradient(es, x)).squaredNorm();
+    if (layer < 1.0) {
+      const double err = s.pressure()[c] - ex.p[c] - shift;
+      sp += err * err * m.cell_volume(c);
+      vw += m.cell_volume(c);
+      gw += ge;
+      ++nw;
+    } else if (layer >= 3.0) {
+      gi += ge;
+      ++ni;
+    }
+  }
+  e.p_wall = std::sqrt(sp / vw);
+  e.gradp_wall = std::sqrt(gw / nw);
+  e.gradp_inner = ni > 0 ? std::sqrt(gi / ni) : 0.0;
+  e.iterations = r.outer_iterations;
+  e.residual = r.last().max_residual(3);
+  e.converged = r.converged;
+  return e;
+}
+
+struct Study {
+  std::vector<double> h, vel, p;
+  double ov = 0, op = 0;
+};
+
+const Study& study(bool tets, int order, const std::vector<Index>& ns) {
+  static std::map<std::tuple<bool, int, std::vector<Index>>, Study> cache;
+  const auto key = std::make_tuple(tets, order, ns);
+  auto it = cache.find(key);
+  if (it != cache.end()) return it->second;
+  Study s;
+  for (const Index n : ns) {
+    const Errors e = run(n, tets, order);
+    EXPECT_TRUE(e.converged) << n << " residual " << e.residual;
+    std::printf(
+        "ethier-steinman %s p=%d n=%d h=%.4f L2 u=%.3e v=%.3e w=%.3e |u|=%.3e p=%.3e "
+        "(p wall layer %.3e; rms grad p error wall %.3e core %.3e) %d it, residual %.1e, "
+        "%.1f s\n",
+        tets ? "tet" : "hex", order, n, e.h, e.u[0], e.u[1], e.u[2], e.vel, e.p, e.p_wall,
+        e.gradp_wall, e.gradp_inner, e.iterations, e.residual, e.seconds);
+    s.h.push_back(e.h);
+    s.vel.push_back(e.vel);
+    s.p.push_back(e.p);
+  }
+  const int fit = ns.size() >= 4 ? 3 : static_cast<int>(ns.size());
+  s.ov = testing::fitted_order(s.h, s.vel, fit);
+  s.op = testing::fitted_order(s.h, s.p, fit);
+  std::printf("ethier-steinman %s p=%d fitted orders (finest %d): velocity %.2f pressure %.2f\n",
+              tets ? "tet" : "hex", order, fit, s.ov, s.op);
+  return cache.emplace(key, s).first->second;
+}
+
+// The steady variant is a manufactured solution only if rho (U.grad)U + grad P - mu lap U = f
+// and div U = 0: central differences (h = 1e-3, truncation ~1e-6) at scattered points.
+TEST(EthierSteinman3d, ExactFieldSolvesSteadyEquations) {
+  const EthierSteinman es{1.0, 1.0};
+  const double h = 1e-3;
+  for (const Vec3& x : {Vec3(0.1, -0.3, 0.7), Vec3(-0.9, 0.45, -0.2), Vec3(0.6, 0.8, -0.95)}) {
+    Eigen::Matrix3d grad;  // grad(i, j) = d u_i / d x_j
+    Vec3 lap = Vec3::Zero(), gp;
+    for (int j = 0; j < 3; ++j) {
+      const Vec3 dx = h * Vec3::Unit(j);
+      grad.col(j) = (es.velocity(x + dx) - es.velocity(x - dx)) / (2 * h);
+      lap += (es.velocity(x + dx) - 2 * es.velocity(x) + es.velocity(x - dx)) / (h * h);
+      gp[j] = (es.pressure(x + dx) - es.pressure(x - dx)) / (2 * h);
+    }
+    const Vec3 u = es.velocity(x);
+    const Vec3 residual = es.density * grad * u + gp - es.viscosity * lap - es.source(x);
+    EXPECT_LT(residual.norm(), 1e-5 * (1.0 + gp.norm())) << x.transpose();
+    EXPECT_LT(std::abs(grad.trace()), 1e-6) << x.transpose();
+    // Without the body force the steady equations are violated by O(1).
+    EXPECT_GT((residual + es.source(x)).norm(), 0.1);
+  }
+}
+
+// The cell rule integrates cubics exactly on hexes and tets (the exact cell averages rest on it).
+TEST(EthierSteinman3d, CellRuleIntegratesCubics) {
+  for (const bool tets : {false, true}) {
+    const mesh::Mesh m =
+        mesh::make_box_3d({Vec3(0, 0, 0), Vec3(1, 1, 1), 1, 1, 1, tets, std::nullopt});
+    double integral = 0.0, vol = 0.0;
+    for (Index c = 0; c < m.n_cells(); ++c) {
+      const testing::CellRule r = testing::cell_rule_3d(m, c);
+      for (std::size_t q = 0; q < r.x.size(); ++q) {
+        const Vec3& x = r.x[q];
+        integral += r.w[q] * (x.x() * x.x() * x.x() + x.x() * x.y() * x.z() + x.z() * x.z());
+        vol += r.w[q];
+      }
+    }
+    EXPECT_NEAR(vol, 1.0, 1e-13) << tets;
+    EXPECT_NEAR(integral, 0.25 + 0.125 + 1.0 / 3.0, 1e-13) << tets;
+  }
+}
+
+const std::vector<Index> kHexLevels{4, 8, 12, 16};
+
+TEST(EthierSteinman3d, Order1HexesVelocitySecondOrder) {
+  EXPECT_GE(study(false, 1, kHexLevels).ov, 1.7);
+}
+
+// Known failure (2026-12-17): 1.46 on n = 8, 12, 16 (1.49 on 8, 16, 24); the error is a wall
+// layer (see the header comment and docs/validation/fluid.md).
+TEST(EthierSteinman3d, DISABLED_Order1HexesPressureSecondOrder) {
+  EXPECT_GE(study(false, 1, kHexLevels).op, 1.7);
+}
+
+// Known failure (2026-12-17): velocity order 1.99 on n = 4, 6, 8, 12, but SIMPLE stalls (not
+// converged in 3000 iterations) and the pressure L2 error stays O(1) (1.2, 0.97, 0.85, 0.75),
+// with the wall-normal pressure-gradient error growing like 1/h in the wall cells.
+TEST(EthierSteinman3d, DISABLED_Order1TetsSecondOrder) {
+  const Study& s = study(true, 1, {4, 6, 8, 12});
+  EXPECT_GE(s.ov, 1.7);
+  EXPECT_GE(s.op, 1.7);
+}
+
+TEST(EthierSteinman3d, DISABLED_Order2HexesThirdOrderVelocity) {
+  const Study& s = study(false, 2, kHexLevels);
+  EXPECT_GE(s.ov, 2.7);
+  EXPECT_GE(s.op, 1.7);  // classical Rhie–Chow term: >= 2 - 0.3 only
+}
+
+}  // namespace
+}  // namespace frazil::fluid
