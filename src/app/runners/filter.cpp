@@ -98,6 +98,8 @@ coupling::FilterCaseParams read_filter_params(const config::ResolvedConfig& cfg,
   p.fluid.time_scheme = cfg.get_string("fluid.time_scheme");
   p.fluid.order = static_cast<int>(cfg.get_int("fluid.order"));
   p.coupling.dilute_drag = coupling::dilute_drag_from_name(cfg.get_string("coupling.dilute_drag"));
+  p.coupling.interpolation =
+      coupling::interpolation_from_name(cfg.get_string("coupling.interpolation"));
   if (cfg.get_bool("fluid.steady"))
     throw cfg.error_at("fluid.steady", "the filter case is transient: must be false");
 
@@ -157,6 +159,10 @@ void run_filter(RunContext& context) {
   coupling::FilterCaseParams params = read_filter_params(context.config, run);
   params.snapshot_times = snapshot_times(run, params.steps);
   params.validate();
+
+  spdlog::info("coupling: {} mode, fluid velocity at the particles by {} interpolation",
+               coupling::coupling_mode_name(params.coupling.mode),
+               coupling::interpolation_name(params.coupling.interpolation));
 
   SnapshotOutput output(context.results);
   ProgressBar progress;

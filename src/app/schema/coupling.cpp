@@ -18,6 +18,14 @@ void declare_coupling(config::Schema& schema) {
           "Consistent mode: the drag closure below the packed-bed blend (Wen-Yu, or Di Felice's "
           "voidage function, which reproduces Richardson-Zaki hindered settling; "
           "docs/validation/coupling.md). Not used in paper mode.");
+  s.enumeration("interpolation", {"taylor", "mls", "host_cell"})
+      .default_value("taylor")
+      .doc(
+          "Fluid velocity at the particles (method.md §4.3). taylor: first-order Taylor "
+          "expansion from the host cell with its least-squares gradient (exact for linear "
+          "fields, error O(h^2)); mls: MLS interpolation of degree 2 over the host cell's "
+          "cell-centre stencil (exact for quadratic fields, error O(h^3), about 2 us per "
+          "particle in 2D, docs/performance/coupling.md); host_cell: the host cell's value.");
 }
 
 }  // namespace frazil::app::schema

@@ -1,7 +1,9 @@
 // The filter runner (src/app/runners/filter.cpp) end to end on a tiny channel: one .pvd entry
 // per snapshot time (the end of the run is not written twice when it is also a figure time),
 // the real call counts in the phase table, the [inlet] pump-curve keys (the flow rate that
-// series.csv reports is the inlet's actual flow) and their errors naming the key.
+// series.csv reports is the inlet's actual flow) and their errors naming the key; the
+// coupling.interpolation key reaches the coupling parameters, a bad value names the key and
+// the allowed values.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -163,6 +165,29 @@ TEST_F(FilterRunner, BadPumpCurveKeysNameTheKey) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("fluid.inlet_velocity"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("free delivery"), std::string::npos) << r.err;
+}
+
+TEST_F(FilterRunner, InterpolationKeyReachesTheCouplingAndBadValuesAreRejected) {
+  auto r = run_in_process(tiny_run(out_, 2, {"coupling.interpolation=\"trilinear\""}),
+                          default_runners());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("coupling.interpolation"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("trilinear"), std::string::npos) << r.err;
+  for (const char* allowed : {"taylor", "mls", "host_cell"})
+    EXPECT_NE(r.err.find(allowed), std::string::npos) << allowed << " not listed in: " << r.err;
+
+  // Default taylor; mls when set (the runner logs the value it put into CouplingParams).
+  for (const std::string kind : {"", "mls", "host_cell"}) {
+    fs::remove_all(out_);
+    std::vector<std::string> extra{"output.vtk=false", "output.figures=false"};
+    if (!kind.empty()) extra.push_back("coupling.interpolation=\"" + kind + "\"");
+    r = run_in_process(tiny_run(out_, 2, extra), default_runners());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string log = slurp(out_ / "log.txt");
+    const std::string expected =
+        "by " + (kind.empty() ? std::string("taylor") : kind) + " interpolation";
+    EXPECT_NE(log.find(expected), std::string::npos) << expected << " not in:\n" << log;
+  }
 }
 
 }  // namespace
