@@ -119,6 +119,16 @@ coupling::FilterCaseParams read_filter_params(const config::ResolvedConfig& cfg,
   p.injection.r_max = cfg.get_real("injection.r_max");
   if (!(p.injection.r_min <= p.injection.r_max))
     throw cfg.error_at("injection.r_max", "must be >= injection.r_min");
+  p.injection.distribution =
+      coupling::radius_distribution_from_name(cfg.get_string("injection.radius_distribution"));
+  if (p.injection.distribution == coupling::RadiusDistribution::log_normal) {
+    p.injection.log_normal_median = cfg.get_real("injection.log_normal_median");
+    p.injection.log_normal_sigma = cfg.get_real("injection.log_normal_sigma");
+  } else {
+    for (const char* key : {"injection.log_normal_median", "injection.log_normal_sigma"})
+      if (cfg.entry(key).origin != config::Origin::default_value)
+        throw cfg.error_at(key, "is used only with injection.radius_distribution = \"log_normal\"");
+  }
   p.injection.seed = static_cast<std::uint64_t>(cfg.get_int("injection.seed"));
   if (cfg.has("injection.stop_time")) p.injection.stop_time = cfg.get_real("injection.stop_time");
 

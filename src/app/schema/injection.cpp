@@ -18,8 +18,31 @@ void declare_injection(config::Schema& schema) {
       .less_than(1.0)
       .default_value(0.5)
       .doc("Intra-particle porosity, filled with fuel (paper: 0.1-0.5).");
-  s.real("r_min", "m").positive().default_value(150e-6).doc("Smallest particle radius.");
-  s.real("r_max", "m").positive().default_value(250e-6).doc("Largest particle radius.");
+  s.real("r_min", "m")
+      .positive()
+      .default_value(150e-6)
+      .doc("Smallest particle radius (log-normal radii: the law is truncated here by rejection).");
+  s.real("r_max", "m")
+      .positive()
+      .default_value(250e-6)
+      .doc("Largest particle radius (log-normal radii: the law is truncated here by rejection).");
+  s.enumeration("radius_distribution", {"uniform", "log_normal"})
+      .default_value("uniform")
+      .doc(
+          "Law of the radii: uniform in [r_min, r_max] (the paper), or log-normal of median "
+          "log_normal_median and log-standard deviation log_normal_sigma, truncated to "
+          "[r_min, r_max] by rejection (the law conditioned on the range, no atoms at the ends).");
+  s.real("log_normal_median", "m")
+      .positive()
+      .default_value(200e-6)
+      .doc("Median radius of the log-normal law (radius_distribution = \"log_normal\" only).");
+  s.real("log_normal_sigma", "-")
+      .positive()
+      .max(3.0)
+      .default_value(0.2)
+      .doc(
+          "Standard deviation of ln r (the geometric standard deviation is exp(sigma); "
+          "radius_distribution = \"log_normal\" only).");
   s.integer("seed").non_negative().default_value(20140401).doc(
       "Seed of the random positions and radii: the same seed gives the same run, bit for bit.");
   s.real("stop_time", "s")

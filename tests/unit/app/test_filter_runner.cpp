@@ -3,7 +3,7 @@
 // the real call counts in the phase table, the [inlet] pump-curve keys (the flow rate that
 // series.csv reports is the inlet's actual flow) and their errors naming the key; the
 // coupling.interpolation key reaches the coupling parameters, a bad value names the key and
-// the allowed values.
+// the allowed values; the [injection] log-normal radius keys reach the injector.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -188,6 +188,37 @@ TEST_F(FilterRunner, InterpolationKeyReachesTheCouplingAndBadValuesAreRejected) 
         "by " + (kind.empty() ? std::string("taylor") : kind) + " interpolation";
     EXPECT_NE(log.find(expected), std::string::npos) << expected << " not in:\n" << log;
   }
+}
+
+TEST_F(FilterRunner, LogNormalRadiusKeysReachTheInjector) {
+  // A median of 1 mm, sigma 0.2 leaves ~1e-12 of the law in [150, 250] um: the injector refuses.
+  auto r = run_in_process(tiny_run(out_, 2,
+                                   {"injection.radius_distribution=\"log_normal\"",
+                                    "injection.log_normal_median=1e-3"}),
+                          default_runners());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no mass in [r_min, r_max]"), std::string::npos) << r.err;
+  // A law that fits the range runs.
+  fs::remove_all(out_);
+  r = run_in_process(
+      tiny_run(out_, 2,
+               {"output.vtk=false", "output.figures=false",
+                "injection.radius_distribution=\"log_normal\"", "injection.log_normal_median=2e-4",
+                "injection.log_normal_sigma=0.1"}),
+      default_runners());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  // The log-normal keys with the uniform law are a mistake, named.
+  fs::remove_all(out_);
+  r = run_in_process(tiny_run(out_, 2, {"injection.log_normal_sigma=0.3"}), default_runners());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("injection.log_normal_sigma"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("radius_distribution"), std::string::npos) << r.err;
+  // A bad law names the key and the allowed values.
+  r = run_in_process(tiny_run(out_, 2, {"injection.radius_distribution=\"gamma\""}),
+                     default_runners());
+  EXPECT_EQ(r.exit_code, 2);
+  for (const char* part : {"injection.radius_distribution", "uniform", "log_normal"})
+    EXPECT_NE(r.err.find(part), std::string::npos) << part << " not in: " << r.err;
 }
 
 }  // namespace
