@@ -31,7 +31,8 @@ void declare_injection(config::Schema& schema) {
       .doc(
           "Law of the radii: uniform in [r_min, r_max] (the paper), or log-normal of median "
           "log_normal_median and log-standard deviation log_normal_sigma, truncated to "
-          "[r_min, r_max] by rejection (the law conditioned on the range, no atoms at the ends).");
+          "[r_min, r_max] by rejection (the law conditioned on the range, no atoms at the ends); "
+          "at least 5 % of the law must lie in the range.");
   s.real("log_normal_median", "m")
       .positive()
       .default_value(200e-6)

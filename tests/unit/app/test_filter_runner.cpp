@@ -191,13 +191,24 @@ TEST_F(FilterRunner, InterpolationKeyReachesTheCouplingAndBadValuesAreRejected) 
 }
 
 TEST_F(FilterRunner, LogNormalRadiusKeysReachTheInjector) {
-  // A median of 1 mm, sigma 0.2 leaves ~1e-12 of the law in [150, 250] um: the injector refuses.
+  // A median of 1 mm, sigma 0.2 leaves ~2e-12 of the law in [150, 250] um: refused before the
+  // run, naming the key.
   auto r = run_in_process(tiny_run(out_, 2,
                                    {"injection.radius_distribution=\"log_normal\"",
                                     "injection.log_normal_median=1e-3"}),
                           default_runners());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("no mass in [r_min, r_max]"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("injection.log_normal_median"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("of its mass in"), std::string::npos) << r.err;
+  // 3.8 % of the default law (median 200 um, sigma 0.2) lies in [285, 400] um: below the 5 %
+  // the runner asks for, refused too (the rejection sampler fails a draw with probability
+  // (1 - q)^1000: ~4e-5 per particle at q = 1 %).
+  r = run_in_process(tiny_run(out_, 2,
+                              {"injection.radius_distribution=\"log_normal\"",
+                               "injection.r_min=285e-6", "injection.r_max=400e-6"}),
+                     default_runners());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("injection.radius_distribution"), std::string::npos) << r.err;
   // A law that fits the range runs.
   fs::remove_all(out_);
   r = run_in_process(
