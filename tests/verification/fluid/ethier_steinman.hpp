@@ -125,4 +125,21 @@ inline EthierSteinmanAverages cell_averages(const mesh::Mesh& m, const EthierSte
   return out;
 }
 
+// Outward normal of the box [-1, 1]^3 at a point x of its surface (not on an edge).
+inline Vec3 box_normal(const Vec3& x) {
+  int axis = 0;
+  x.cwiseAbs().maxCoeff(&axis);
+  return (x[axis] > 0 ? 1.0 : -1.0) * Vec3::Unit(axis);
+}
+
+// Net volume flux of the exact velocity out of the mesh boundary with the face-centroid rule
+// (how FluidSolver evaluates a VelocityProfile): sum_b U(x_b) . S_b.
+inline Real net_boundary_flux(const mesh::Mesh& m, const EthierSteinman& es) {
+  Real q = 0.0;
+  for (Index f = m.n_internal_faces(); f < m.n_faces(); ++f) {
+    q += es.velocity(m.face_centroid(f)).dot(m.face_area_vector(f));
+  }
+  return q;
+}
+
 }  // namespace frazil::fluid::testing

@@ -15,8 +15,10 @@
 //     sits in the wall-adjacent cells (wall-normal pressure-gradient error O(1), not decreasing
 //     with h, proportional to mu) — a boundary-layer error of width h that caps the L2 order at
 //     1.5. See the validation notes for what was ruled out.
-//   tets, order 1: velocity order 2.0, but SIMPLE does not converge (3000 iterations) and the
-//     pressure error does not decrease (DISABLED_).
+//   tets, order 1: velocity 1.98 passes, pressure 0.36 fails: L2 p 1.22 ... 0.75, no convergence,
+//     the same wall-layer pattern with a wall-cell gradient error growing like 1/h (DISABLED_,
+//     67 s). SIMPLE converges on tets only because the test removes the net boundary flux of the
+//     face-centroid data (below).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -71,8 +73,15 @@ Errors run(Index n, bool tets, int order) {
   prm.momentum_solver.rel_tolerance = 1e-8;
   prm.pressure_solver.rel_tolerance = 1e-8;
   BoundaryConditions bcs(m);
-  const PatchBc exact =
-      PatchBc::velocity_inlet([&es](const Vec3& x, Real) { return es.velocity(x); });
+  // All-Dirichlet velocity: the p' equation is solvable only if sum_b rho u_b . S_b = 0. The
+  // face-centroid rule leaves a net flux Q = O(h^2) (1e-9 relative on hexes, 1e-3 on the
+  // tets' diagonal faces; SIMPLE then stalls with mass imbalance Q). Remove it with a uniform
+  // normal velocity -Q / A over the boundary: an O(h^2) change of the data, inside the
+  // scheme's error.
+  const double q_net = testing::net_boundary_flux(m, es);
+  const PatchBc exact = PatchBc::velocity_inlet([&es, q_net](const Vec3& x, Real) {
+    return Vec3(es.velocity(x) - q_net / 24.0 * testing::box_normal(x));
+  });
   for (const mesh::Patch& patch : m.patches()) bcs.set(patch.name, exact);
   FluidSolver s(m, prm, bcs);
   VectorField f(m.n_cells());
@@ -213,9 +222,8 @@ TEST(EthierSteinman3d, DISABLED_Order1HexesPressureSecondOrder) {
   EXPECT_GE(study(false, 1, kHexLevels).op, 1.7);
 }
 
-// Known failure (2026-12-17): velocity order 1.99 on n = 4, 6, 8, 12, but SIMPLE stalls (not
-// converged in 3000 iterations) and the pressure L2 error stays O(1) (1.2, 0.97, 0.85, 0.75),
-// with the wall-normal pressure-gradient error growing like 1/h in the wall cells.
+// Known failure (2026-12-17): velocity order 1.98 on n = 4, 6, 8, 12 (6 n^3 tets), pressure L2
+// error 1.22, 0.97, 0.85, 0.75 (order 0.36), wall-cell gradient error growing like 1/h; 67 s.
 TEST(EthierSteinman3d, DISABLED_Order1TetsSecondOrder) {
   const Study& s = study(true, 1, {4, 6, 8, 12});
   EXPECT_GE(s.ov, 1.7);
