@@ -64,12 +64,10 @@ struct MomentumSystem {
   // Consistent diagonal a~_i - sum_nb |a_nb| (SIMPLEC), floored at kConsistentFloor a~_i: with
   // alpha_u -> 1 and no time term it tends to the net outflow of the cell, which may vanish.
   static constexpr Real kConsistentFloor = 1e-2;
-  Real consistent_diag(int i, Index c) const {
-    const Real a = diag(i, c);
+  Real consistent_diag(int i, Index c) const { return floored(diag(i, c), c); }
+  Real consistent_diag(Index c) const { return floored(a_tilde[c], c); }
+  Real floored(Real a, Index c) const {
     return std::max(a - neighbour_sum[c], kConsistentFloor * a);
-  }
-  Real consistent_diag(Index c) const {
-    return std::max(a_tilde[c] - neighbour_sum[c], kConsistentFloor * a_tilde[c]);
   }
 };
 

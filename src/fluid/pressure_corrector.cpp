@@ -39,7 +39,6 @@ PressureReport correct_pressure(const PressureInputs& in, FaceFluxPrediction& pr
     vals[in.pattern.neighbour_row[f]] -= c;
   }
   for (Index f = ni; f < mesh.n_faces(); ++f) vals[diag[mesh.owner(f)]] += pred.p_coeff[f];
-  if (in.floating) vals[diag[0]] *= 2.0;
 
   pp.assign(n, 0.0);
   gpp.assign(n, Vec3::Zero());
@@ -60,6 +59,10 @@ PressureReport correct_pressure(const PressureInputs& in, FaceFluxPrediction& pr
       for (Real& r : rhs) r -= mean;
     }
     const linalg::SolveReport r = solver.solve(m, rhs, pp);
+    if (in.floating) {  // singular consistent system: select the p'_0 = 0 member
+      const Real p0 = pp[0];
+      for (Real& v : pp) v -= p0;
+    }
     report.iterations += r.iterations;
     report.converged = report.converged && r.converged;
     if (corr < in.non_orthogonal_correctors) {

@@ -8,8 +8,11 @@
 // where F^T_f = -rho D_f (grad p')_f . T_f is the deferred non-orthogonal part from the previous
 // p' solve (non_orthogonal_correctors extra solves). The corrected F is divergence-free to the
 // linear-solver tolerance. Closed domains (no fixed pressure): the right-hand side is made to
-// sum to zero and cell 0 is pinned (its diagonal doubled), which selects the p'_0 = 0 member of
-// the consistent singular system's solutions.
+// sum to zero, the singular consistent system is solved as it is (CG works in the range of the
+// operator) and the constant is removed afterwards (p'_0 = 0). Pinning cell 0 instead (doubling
+// its diagonal) adds an eigenvalue ~ a_00/n_cells, far below the smallest non-zero one of the
+// Neumann operator: it took 1.75 times the CG iterations on the 64^2 cavity (110 vs 63 per
+// solve at rel_tolerance 1e-2, docs/validation/fluid.md cavity section).
 
 #include <vector>
 

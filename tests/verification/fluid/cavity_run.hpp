@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,9 @@ struct CavityResult {
   double max_du = 0.0, max_dv = 0.0;
   int iterations = 0;
   bool converged = false;
-  double seconds = 0.0;           // wall time of solve_steady()
+  double seconds = 0.0;      // wall time of solve_steady()
+  double cpu_seconds = 0.0;  // process CPU time of solve_steady() (1 thread: the cost)
+  int pressure_iterations = 0, momentum_iterations = 0;  // linear, summed over outer iterations
   std::vector<double> u, v, p;    // cell fields (for solution-to-solution comparisons)
   std::vector<double> residuals;  // max normalised residual per outer iteration
 };
@@ -80,11 +83,17 @@ inline CavityResult run_cavity(const CavitySetup& cs) {
   bcs.set("top", PatchBc::moving_wall(Vec3(1.0, 0.0, 0.0)));
   FluidSolver s(m, prm, bcs);
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   const StepReport r = s.solve_steady();
   CavityResult out;
+  out.cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.iterations = r.outer_iterations;
-  for (const IterationReport& it : r.iterations) out.residuals.push_back(it.max_residual(2));
+  for (const IterationReport& it : r.iterations) {
+    out.residuals.push_back(it.max_residual(2));
+    out.pressure_iterations += it.pressure_iterations;
+    out.momentum_iterations += it.momentum_iterations;
+  }
   out.converged = r.converged;
   out.u.assign(s.velocity()[0].begin(), s.velocity()[0].end());
   out.v.assign(s.velocity()[1].begin(), s.velocity()[1].end());

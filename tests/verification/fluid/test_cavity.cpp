@@ -19,9 +19,16 @@
 namespace frazil::fluid {
 namespace {
 
+// SIMPLEC settings of the order-2 runs (docs/validation/fluid.md, cavity): alpha_u = 0.93 and
+// alpha_p = 1; the p' solve to 1e-2 relative (the outer iteration converges the rest; 1e-6 gave
+// the same iterations at 1.5 times the CG work). Order 1 stalls with SIMPLEC at alpha_u >= 0.9
+// (Re = 100 on 24^2, Re = 1000 on 64^2: residual stuck near 0.3) and keeps 0.8.
+constexpr double kSimplecRelaxU = 0.93;
+constexpr double kSimplecPressureTolerance = 1e-2;
+
 void print(const char* what, const testing::CavityResult& r) {
-  std::printf("%s: max|du| = %.4f, max|dv| = %.4f, %d iterations, %.1f s\n", what, r.max_du,
-              r.max_dv, r.iterations, r.seconds);
+  std::printf("%s: max|du| = %.4f, max|dv| = %.4f, %d iterations, %.1f s CPU (%.1f s wall)\n", what,
+              r.max_du, r.max_dv, r.iterations, r.cpu_seconds, r.seconds);
 }
 
 TEST(CavityRe100, Order1Quads64MatchesGhia) {
@@ -74,6 +81,8 @@ TEST(CavityRe100, Order2Quads64MatchesGhia) {
   cs.order = 2;
   cs.algorithm = "simplec";
   cs.relax_p = 0.0;
+  cs.relax_u = kSimplecRelaxU;
+  cs.pressure_tolerance = kSimplecPressureTolerance;
   const testing::CavityResult r = testing::run_cavity(cs);
   print("cavity Re=100 64^2 order 2 SIMPLEC", r);
   EXPECT_TRUE(r.converged);
@@ -88,6 +97,8 @@ TEST(CavityRe1000, Order2Quads128MatchesGhia) {
   cs.order = 2;
   cs.algorithm = "simplec";
   cs.relax_p = 0.0;
+  cs.relax_u = kSimplecRelaxU;
+  cs.pressure_tolerance = kSimplecPressureTolerance;
   const testing::CavityResult r = testing::run_cavity(cs);
   print("cavity Re=1000 128^2 order 2 SIMPLEC", r);
   EXPECT_TRUE(r.converged);
@@ -118,7 +129,8 @@ TEST(CavityTable, DISABLED_Print) {
   if (std::getenv("CAVITY_ORDER") != nullptr)
     orders = {static_cast<int>(env_or("CAVITY_ORDER", 1))};
   std::printf(
-      "| Re | order | mesh | max\\|u - u_Ghia\\| | max\\|v - v_Ghia\\| | iterations | s |\n");
+      "| Re | order | mesh | max\\|u - u_Ghia\\| | max\\|v - v_Ghia\\| | iterations | CPU s |"
+      " p' / momentum linear iterations |\n");
   for (const double re : res) {
     for (const int order : orders) {
       for (const Index n : ns) {
@@ -127,12 +139,13 @@ TEST(CavityTable, DISABLED_Print) {
         cs.re = re;
         cs.order = order;
         cs.algorithm = algorithm;
-        cs.relax_u = env_or("CAVITY_RELAX_U", 0.8);
+        const bool fast = order >= 2 && algorithm == "simplec";
+        cs.relax_u = env_or("CAVITY_RELAX_U", fast ? kSimplecRelaxU : 0.8);
         cs.relax_p = env_or("CAVITY_RELAX_P", algorithm == "simplec" ? 0.0 : 0.3);
         cs.max_iterations = static_cast<int>(env_or("CAVITY_MAX_ITERATIONS", 20000));
         cs.tolerance = env_or("CAVITY_TOLERANCE", cs.tolerance);
         cs.momentum_tolerance = env_or("CAVITY_MOMENTUM_TOLERANCE", cs.momentum_tolerance);
-        cs.pressure_tolerance = env_or("CAVITY_PRESSURE_TOLERANCE", cs.pressure_tolerance);
+        cs.pressure_tolerance = env_or("CAVITY_PRESSURE_TOLERANCE", kSimplecPressureTolerance);
         try {
           const testing::CavityResult r = testing::run_cavity(cs);
           if (std::getenv("CAVITY_HISTORY") != nullptr) {
@@ -140,8 +153,9 @@ TEST(CavityTable, DISABLED_Print) {
               std::printf("  iteration %zu: residual %.3e\n", k + 1, r.residuals[k]);
             }
           }
-          std::printf("| %.0f | %d | %d² | %.4f | %.4f | %d%s | %.1f |\n", re, order, n, r.max_du,
-                      r.max_dv, r.iterations, r.converged ? "" : " (not converged)", r.seconds);
+          std::printf("| %.0f | %d | %d² | %.4f | %.4f | %d%s | %.1f | %d / %d |\n", re, order, n,
+                      r.max_du, r.max_dv, r.iterations, r.converged ? "" : " (not converged)",
+                      r.cpu_seconds, r.pressure_iterations, r.momentum_iterations);
         } catch (const std::exception& e) {
           std::printf("| %.0f | %d | %d² | – | – | diverged: %s | – |\n", re, order, n, e.what());
         }
