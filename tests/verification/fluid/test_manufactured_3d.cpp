@@ -2,7 +2,7 @@
 // (ethier_steinman.hpp; references.md §3) on the box [-1, 1]^3, hexahedra (make_box_3d) and
 // Kuhn tetrahedra (tetrahedra = true, 6 per hex), exact velocity on every boundary face
 // (VelocityProfile), body force f = mu d^2 U given per cell as its exact cell average
-// (set_momentum_source; the centroid value gives the same errors to 3 digits at order 1).
+// (set_momentum_source; the centroid value, second order, changes the errors by < 5 %).
 // rho = 1, mu = 1: |U| reaches ~2.6, Re = |U|_max L / nu ~ 5 on L = 2 (convection matters).
 // Errors: volume-weighted L2 against exact cell averages (method.md §1.12), velocity as the
 // vector norm sqrt(sum_i L2(u_i)^2), pressure after removing both volume-weighted means.
@@ -230,6 +230,9 @@ TEST(EthierSteinman3d, DISABLED_Order1TetsSecondOrder) {
   EXPECT_GE(s.op, 1.7);
 }
 
+// Not established (2026-12-17): 4^3, 8^3, 12^3 converge (L2 |u| 4.8e-1, 3.8e-2, 9.6e-3; p 4.0e-1,
+// 1.5e-1, 5.5e-2; pairwise 8^3 -> 12^3: velocity 3.42, pressure 2.54) but SIMPLE does not converge
+// on 16^3 (residual 4.5e-7 at iteration 300, then growing; 886 s), and 12^3 alone takes 160 s.
 TEST(EthierSteinman3d, DISABLED_Order2HexesThirdOrderVelocity) {
   const Study& s = study(false, 2, kHexLevels);
   EXPECT_GE(s.ov, 2.7);
