@@ -83,6 +83,10 @@ TEST(CavityRe100, Order2Quads64MatchesGhia) {
   cs.relax_p = 0.0;
   cs.relax_u = kSimplecRelaxU;
   cs.pressure_tolerance = kSimplecPressureTolerance;
+  // Order 2 at Re = 100 drops to ~1e-6 in ~150 iterations, then a slow mode takes ~2500 more to
+  // reach 1e-7 (32^2) without changing the profiles: 0.0478 / 0.0102 at both tolerances
+  // (docs/validation/fluid.md, cavity). 1e-6 keeps this test at ~3 s instead of minutes.
+  cs.tolerance = 1e-6;
   const testing::CavityResult r = testing::run_cavity(cs);
   print("cavity Re=100 64^2 order 2 SIMPLEC", r);
   EXPECT_TRUE(r.converged);
