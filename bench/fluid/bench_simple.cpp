@@ -1,6 +1,6 @@
 // Time per steady SIMPLE outer iteration and cell-iterations per second, per reconstruction
 // order p (1 = least squares, 2-3 = MLS, method.md §1.8), for the lid-driven cavity (Re = 100)
-// 32^2 ... 256^2 and the 3D box 32^3, 64^3 (uniform inlet at x = 0, outlet, walls).
+// 32^2 ... 256^2 and the 3D box 16^3, 32^3, 64^3 (uniform inlet at x = 0, outlet, walls).
 // Each benchmark iteration is ONE outer iteration (solve_steady with max_steady_iterations = 1)
 // after a few warm-up iterations that leave the start-up transient.
 //
@@ -98,8 +98,9 @@ BENCHMARK(BM_Box3D)
     ->ArgsProduct({{16, 32}, {1, 2, 3}})
     ->Iterations(5)
     ->Unit(benchmark::kMillisecond);
-// 64^3 = 262 144 cells: 3 warm-up and 3 measured outer iterations (seconds each).
-BENCHMARK(BM_Box3D)->ArgsProduct({{64}, {1, 2, 3}})->Iterations(3)->Unit(benchmark::kMillisecond);
+// 64^3 = 262 144 cells: 3 warm-up and 3 measured outer iterations (seconds each), p = 1 only:
+// the MLS operators (p >= 2) need ~3.6 GB at 32^3 and grow linearly, ~28 GB at 64^3.
+BENCHMARK(BM_Box3D)->Args({64, 1})->Iterations(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace frazil::fluid
