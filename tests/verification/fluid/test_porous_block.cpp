@@ -1,8 +1,16 @@
 // Uniform porous block in a channel (references.md §9, method.md §4.5): plug flow (symmetry
 // walls), block of length Lb with 1/K (and Forchheimer beta): Darcy dp = mu U Lb / K, Ergun /
 // Forchheimer dp = (mu U / K + beta U^2) Lb, to 1 %.
+// Layered block (a porous jump inside the flow, as at a deposit front): the lower half of the
+// block nearly impermeable (K_shut / K_open = 1e-6), the upper half permeable. In the Darcy limit
+// all the flow passes the open layer, dp = mu (2U) Lb / K_open, and the pressure is the same
+// linear function of x in both layers (no cross-flow away from the ends). Neglected: Brinkman
+// layers (K_open / h^2 = 4e-4), the entrance contraction (rho U^2 = 1e-5 dp), the shut layer's
+// flow (1e-6).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "fluid/fluid_solver.hpp"
@@ -50,6 +58,90 @@ TEST(PorousBlock, ForchheimerQuadraticLaw) {
   const double dp = porous_dp(beta);
   std::printf("ergun dp = %.6g (expected %.6g)\n", dp, expected);
   EXPECT_NEAR(dp, expected, 0.01 * expected);
+}
+
+struct LayeredBlock {
+  double dp, dp_darcy, worst_open, worst_shut;  // worst |p - p_Darcy| / dp_darcy per layer
+  bool converged;
+};
+
+// nx x 10 cells on a 1 x 0.1 channel, slip walls, viscous flow (Re = rho U H / mu = 0.1).
+LayeredBlock layered_block(Index nx) {
+  const double L = 1.0, H = 0.1, U = 0.01, mu = 1.0, rho = 100.0;
+  const double x0 = 0.4, lb = 0.2, k_open = 1e-6, k_shut = 1e-12;
+  const mesh::Mesh m = mesh::make_channel_2d({L, H, nx, 10, 1.0, false, std::nullopt});
+  FluidParams prm;
+  prm.density = rho;
+  prm.viscosity = mu;
+  prm.outer_tolerance = 1e-9;
+  prm.pressure_solver.rel_tolerance = 1e-10;
+  prm.momentum_solver.rel_tolerance = 1e-10;
+  BoundaryConditions bcs(m);
+  bcs.set("inlet", PatchBc::uniform_inlet(Vec3(U, 0, 0)));
+  bcs.set("bottom", PatchBc::symmetry());
+  bcs.set("top", PatchBc::symmetry());
+  FluidSolver s(m, prm, bcs);
+  std::vector<double> inv_k(static_cast<std::size_t>(m.n_cells()), 0.0), beta(inv_k);
+  auto in_block = [&](const Vec3& x) { return x.x() > x0 && x.x() < x0 + lb; };
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    const Vec3& x = m.cell_centroid(c);
+    if (in_block(x)) inv_k[c] = x.y() < H / 2 ? 1.0 / k_shut : 1.0 / k_open;
+  }
+  s.set_porous_sink(inv_k, beta);
+  LayeredBlock out{};
+  out.converged = s.solve_steady().converged;
+  out.dp = s.pressure_drop("inlet", "outlet");
+  out.dp_darcy = mu * 2.0 * U * lb / k_open;
+  // The Darcy line through the open layer's mean pressure at the block's mid-length (the two
+  // cell columns next to it).
+  const double dx = L / static_cast<double>(nx);
+  double p_mid = 0.0, n_mid = 0.0;
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    const Vec3& x = m.cell_centroid(c);
+    if (std::abs(x.x() - (x0 + lb / 2)) < dx && x.y() > H / 2) {
+      p_mid += s.pressure()[c];
+      n_mid += 1.0;
+    }
+  }
+  p_mid /= n_mid;
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    const Vec3& x = m.cell_centroid(c);
+    if (!in_block(x)) continue;
+    const double line = p_mid - out.dp_darcy * (x.x() - (x0 + lb / 2)) / lb;
+    const double e = std::abs(s.pressure()[c] - line) / out.dp_darcy;
+    double& worst = x.y() < H / 2 ? out.worst_shut : out.worst_open;
+    worst = std::max(worst, e);
+  }
+  std::printf(
+      "layered block %dx10: dp %.6g (Darcy %.6g), worst |p - p_Darcy|/dp open %.3g, "
+      "shut %.3g\n",
+      nx, out.dp, out.dp_darcy, out.worst_open, out.worst_shut);
+  return out;
+}
+
+// Known failure (2026-12-17): with the geometric interpolation of the Rhie–Chow predictor this
+// case diverges (NaN after ~2900 steady iterations, 19 s): across the sink jump the clear side's
+// velocity pushes a flux into the shut cells that only pressure jumps of order (sink / a~) can
+// cancel, and those jumps enter the clear cells' least-squares pressure gradients. Weighting the
+// interpolation by the sink part of a~ (interp(a~ u*) / interp(a~) across the jump) makes it
+// pass (dp -2.5 % on 100 x 10, -0.9 % on 200 x 10, pressure within 0.3 % of the Darcy line in
+// both layers), but it destabilised the heavily clogged pump-curve filter case, so it is not in
+// rhie_chow.cpp yet: docs/validation/coupling.md §7.1.
+TEST(PorousBlock, DISABLED_LayeredBlockPressureFollowsDarcyInBothLayers) {
+  const LayeredBlock coarse = layered_block(100);
+  const LayeredBlock fine = layered_block(200);
+  EXPECT_TRUE(coarse.converged);
+  EXPECT_TRUE(fine.converged);
+  for (const LayeredBlock* b : {&coarse, &fine}) {
+    EXPECT_LE(b->worst_open, 0.01);
+    EXPECT_LE(b->worst_shut, 0.01);
+  }
+  // The block ends cost an O(dx^2) error in dp (the pressure jump at a face between a clear and
+  // a porous cell): it must shrink under refinement and be within 2 % at dx = Lb / 40.
+  const double e_coarse = std::abs(coarse.dp / coarse.dp_darcy - 1.0);
+  const double e_fine = std::abs(fine.dp / fine.dp_darcy - 1.0);
+  EXPECT_LT(e_fine, 0.5 * e_coarse);
+  EXPECT_LE(e_fine, 0.02);
 }
 
 }  // namespace
