@@ -1,5 +1,8 @@
 #include "coupling/injection.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <string>
 
 #include "core/error.hpp"
@@ -24,8 +27,21 @@ void InjectionParams::validate(int dim) const {
   if (!(r_min > 0 && r_max >= r_min)) fail("radii must satisfy 0 < r_min <= r_max");
   if (!(slab_thickness > 0)) fail("slab_thickness must be > 0");
   if (max_attempts < 1) fail("max_attempts must be >= 1");
+  if (distribution == RadiusDistribution::log_normal) {
+    if (!(log_normal_median > 0 && log_normal_sigma > 0))
+      fail("log_normal_median and log_normal_sigma must be > 0");
+    if (!(log_normal_fraction_in_range() >= kMinLogNormalFractionInRange))
+      fail("less than 5 % of the log-normal radius law lies in [r_min, r_max]");
+  }
   for (int i = 1; i < dim; ++i)
     if (!(cross_hi[i] - cross_lo[i] > 2 * r_max)) fail("inlet narrower than a particle");
+}
+
+Real InjectionParams::log_normal_fraction_in_range() const {
+  const auto cdf = [&](Real r) {
+    return 0.5 * std::erfc(-std::log(r / log_normal_median) / (log_normal_sigma * std::sqrt(2.0)));
+  };
+  return cdf(r_max) - cdf(r_min);
 }
 
 Injector::Injector(const InjectionParams& params, int dim)
@@ -38,14 +54,67 @@ Real Injector::ice_measure(Real r) const {
   return (1 - p_.porosity) * particle_measure(r, dim_);
 }
 
+namespace {
+
+// Standard normal CDF and its inverse. The inverse starts from Acklam's rational approximation
+// (relative error 1.2e-9) and takes one Halley step on erfc, which brings it to round-off.
+Real normal_cdf(Real z) {
+  return 0.5 * std::erfc(-z / std::numbers::sqrt2);
+}
+
+Real normal_quantile(Real u) {
+  static constexpr Real a[] = {-3.969683028665376e+01, 2.209460984245205e+02,
+                               -2.759285104469687e+02, 1.383577518672690e+02,
+                               -3.066479806614716e+01, 2.506628277459239e+00};
+  static constexpr Real b[] = {-5.447609879822406e+01, 1.615858368580409e+02,
+                               -1.556989798598866e+02, 6.680131188771972e+01,
+                               -1.328068155288572e+01};
+  static constexpr Real c[] = {-7.784894002430293e-03, -3.223964580411365e-01,
+                               -2.400758277161838e+00, -2.549732539343734e+00,
+                               4.374664141464968e+00,  2.938163982698783e+00};
+  static constexpr Real d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                               3.754408661907416e+00};
+  constexpr Real kLow = 0.02425;
+  Real z;
+  if (u < kLow || u > 1 - kLow) {
+    const Real q = std::sqrt(-2 * std::log(u < kLow ? u : 1 - u));
+    z = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+    if (u > 1 - kLow) z = -z;
+  } else {
+    const Real q = u - 0.5, r = q * q;
+    z = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+        (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+  }
+  const Real e = normal_cdf(z) - u;
+  const Real g = e * std::sqrt(2 * std::numbers::pi) * std::exp(z * z / 2);
+  return std::isfinite(g) ? z - g / (1 + z * g / 2) : z;  // no step where the density underflows
+}
+
+}  // namespace
+
+// Log-normal radii truncated to [r_min, r_max] by inverting the truncated CDF: one draw per
+// radius, whatever the fraction of the law in the range. The normal variable is drawn in the
+// lower tail (z <= 0 side, by symmetry) so that a range far in the upper tail keeps its digits.
 Real Injector::draw_radius() {
   if (p_.distribution == RadiusDistribution::uniform) return rng_.uniform(p_.r_min, p_.r_max);
-  for (int k = 0; k < 1000; ++k) {
-    const Real r = rng_.log_normal(std::log(p_.log_normal_median), p_.log_normal_sigma);
-    if (r >= p_.r_min && r <= p_.r_max) return r;
+  const Real mu = std::log(p_.log_normal_median), sigma = p_.log_normal_sigma;
+  Real z_lo = (std::log(p_.r_min) - mu) / sigma, z_hi = (std::log(p_.r_max) - mu) / sigma;
+  const bool mirrored = z_lo > 0;
+  if (mirrored) {
+    const Real lo = -z_hi;
+    z_hi = -z_lo;
+    z_lo = lo;
   }
-  throw InputError(
-      "coupling.injection: log-normal radius distribution has (almost) no mass in [r_min, r_max]");
+  const Real f_lo = normal_cdf(z_lo), f_hi = normal_cdf(z_hi);
+  if (!(f_hi > f_lo))
+    throw InputError(
+        "coupling.injection: the log-normal radius law has no representable mass in "
+        "[r_min, r_max]");
+  const Real u = f_lo + (f_hi - f_lo) * rng_.uniform01();
+  const Real z = u <= 0 ? z_lo : u >= 1 ? z_hi : std::clamp(normal_quantile(u), z_lo, z_hi);
+  const Real r = std::exp(mu + sigma * (mirrored ? -z : z));
+  return std::clamp(r, p_.r_min, p_.r_max);
 }
 
 std::vector<NewParticle> Injector::inject(Real t, Real dt, Real q, std::span<const Vec3> x,

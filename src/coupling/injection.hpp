@@ -9,7 +9,9 @@
 // particle is added whenever the budget covers the next particle (its radius is drawn in
 // advance), so the injected volume follows the rate to within one particle.
 // Radii: uniform in [r_min, r_max] (paper) or log-normal (median, sigma) truncated to
-// [r_min, r_max] by rejection. Positions: uniform in a slab [x0 + r, x0 + r + slab] along the
+// [r_min, r_max] (the law conditioned on the range, drawn by inverting its CDF); at least
+// kMinLogNormalFractionInRange of the law must lie in the range, or the law is not what the
+// user meant. Positions: uniform in a slab [x0 + r, x0 + r + slab] along the
 // inlet normal (axis-aligned inlet at x = x0, the channel case), across the inlet away from
 // the walls by r, rejected if overlapping any particle already there (up to max_attempts;
 // otherwise the particle waits for the next step). Velocity: the local fluid velocity (paper
@@ -45,7 +47,11 @@ struct InjectionParams {
   Real stop_time = 1e300;  // no injection after this time
   std::uint64_t seed = 20140401;
   void validate(int dim) const;  // InputError naming the field
+  // Fraction of the (untruncated) log-normal law inside [r_min, r_max].
+  Real log_normal_fraction_in_range() const;
 };
+
+inline constexpr Real kMinLogNormalFractionInRange = 0.05;
 
 struct NewParticle {
   Vec3 x;

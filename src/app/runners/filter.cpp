@@ -24,9 +24,6 @@ namespace frazil::app {
 
 namespace {
 
-// Smallest fraction of the log-normal radius law inside [r_min, r_max] (see read_filter_params).
-constexpr Real kMinLogNormalMassInRange = 0.05;
-
 long step_count(const TimeSettings& time) {
   if (time.steps) return static_cast<long>(*time.steps);
   return std::max(1L, std::lround(*time.end_time / time.dt));
@@ -127,15 +124,9 @@ coupling::FilterCaseParams read_filter_params(const config::ResolvedConfig& cfg,
   if (p.injection.distribution == coupling::RadiusDistribution::log_normal) {
     p.injection.log_normal_median = cfg.get_real("injection.log_normal_median");
     p.injection.log_normal_sigma = cfg.get_real("injection.log_normal_sigma");
-    // The injector draws by rejection (1000 tries per radius): with a fraction q of the law in
-    // [r_min, r_max] a draw fails with probability (1 - q)^1000, which ends a run mid-way for
-    // q ~ 1 % (~4e-5 per particle). Refuse laws that hardly fit the range, before the run.
-    const auto cdf = [&](Real r) {
-      return 0.5 * std::erfc(-std::log(r / p.injection.log_normal_median) /
-                             (p.injection.log_normal_sigma * std::sqrt(2.0)));
-    };
-    const Real q = cdf(p.injection.r_max) - cdf(p.injection.r_min);
-    if (!(q >= kMinLogNormalMassInRange))
+    // A law mostly outside [r_min, r_max] is not what the user meant: say where, before the run.
+    const Real q = p.injection.log_normal_fraction_in_range();
+    if (!(q >= coupling::kMinLogNormalFractionInRange))
       throw cfg.error_at(
           cfg.entry("injection.log_normal_median").origin != config::Origin::default_value
               ? "injection.log_normal_median"
@@ -144,7 +135,8 @@ coupling::FilterCaseParams read_filter_params(const config::ResolvedConfig& cfg,
                       "[injection.r_min, injection.r_max] = [{}, {}] m; at least {} % is needed "
                       "(radii are drawn from the law truncated to that range)",
                       p.injection.log_normal_median, p.injection.log_normal_sigma, 100 * q,
-                      p.injection.r_min, p.injection.r_max, 100 * kMinLogNormalMassInRange));
+                      p.injection.r_min, p.injection.r_max,
+                      100 * coupling::kMinLogNormalFractionInRange));
   } else {
     for (const char* key : {"injection.log_normal_median", "injection.log_normal_sigma"})
       if (cfg.entry(key).origin != config::Origin::default_value)

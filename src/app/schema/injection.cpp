@@ -21,17 +21,17 @@ void declare_injection(config::Schema& schema) {
   s.real("r_min", "m")
       .positive()
       .default_value(150e-6)
-      .doc("Smallest particle radius (log-normal radii: the law is truncated here by rejection).");
+      .doc("Smallest particle radius (log-normal radii: the law is truncated here).");
   s.real("r_max", "m")
       .positive()
       .default_value(250e-6)
-      .doc("Largest particle radius (log-normal radii: the law is truncated here by rejection).");
+      .doc("Largest particle radius (log-normal radii: the law is truncated here).");
   s.enumeration("radius_distribution", {"uniform", "log_normal"})
       .default_value("uniform")
       .doc(
           "Law of the radii: uniform in [r_min, r_max] (the paper), or log-normal of median "
           "log_normal_median and log-standard deviation log_normal_sigma, truncated to "
-          "[r_min, r_max] by rejection (the law conditioned on the range, no atoms at the ends); "
+          "[r_min, r_max] (the law conditioned on the range, no atoms at the ends); "
           "at least 5 % of the law must lie in the range.");
   s.real("log_normal_median", "m")
       .positive()

@@ -1,7 +1,7 @@
 // Injection (issue 8 §5): rate by ice-volume concentration, radii in range, no overlap,
 // reproducible with a seed; reproducible distributions (random.hpp); log-normal radii follow
 // their law (median, geometric standard deviation, Kolmogorov-Smirnov against the exact CDF),
-// truncated to [r_min, r_max] by rejection as injection.hpp states.
+// truncated to [r_min, r_max] as injection.hpp states.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -195,7 +195,7 @@ TEST(Injection, LogNormalRadiiFollowTheLaw) {
 }
 
 TEST(Injection, LogNormalRadiiAreTruncatedToTheRange) {
-  // injection.hpp: truncated to [r_min, r_max] by rejection, i.e. the law conditioned on the
+  // injection.hpp: truncated to [r_min, r_max], i.e. the law conditioned on the
   // range (not clipped onto its ends: no atoms at r_min, r_max).
   const Real median = 200e-6, sigma = 0.2, a = 180e-6, b = 230e-6;
   const std::size_t n = 10000;
@@ -217,6 +217,30 @@ TEST(Injection, LogNormalRadiiAreTruncatedToTheRange) {
   EXPECT_GT(d_full, ks_critical_1pct(n));
   std::printf("  truncated to [%.3g, %.3g]: KS D = %.4f (untruncated law: %.4f)\n", a, b, d,
               d_full);
+}
+
+TEST(Injection, LogNormalRadiiInTheUpperTailFollowTheTruncatedLaw) {
+  // [270, 400] um holds 6.6 % of the law (z from 1.50 to 3.47): the sampler inverts the CDF in
+  // the mirrored lower tail, one draw per radius.
+  const Real median = 200e-6, sigma = 0.2, a = 270e-6, b = 400e-6;
+  const std::size_t n = 10000;
+  const std::vector<Real> r = log_normal_radii(median, sigma, a, b, n);
+  ASSERT_EQ(r.size(), n);
+  for (Real x : r) {
+    EXPECT_GE(x, a);
+    EXPECT_LE(x, b);
+  }
+  const Real fa = log_normal_cdf(a, median, sigma), fb = log_normal_cdf(b, median, sigma);
+  const Real d =
+      ks_statistic(r, [&](Real x) { return (log_normal_cdf(x, median, sigma) - fa) / (fb - fa); });
+  EXPECT_LT(d, ks_critical_1pct(n));
+  // A law with a 10 % larger median is rejected (D ~ 0.074 expected): the test has power.
+  const Real ga = log_normal_cdf(a, 1.1 * median, sigma),
+             gb = log_normal_cdf(b, 1.1 * median, sigma);
+  const Real d_wrong = ks_statistic(
+      r, [&](Real x) { return (log_normal_cdf(x, 1.1 * median, sigma) - ga) / (gb - ga); });
+  EXPECT_GT(d_wrong, ks_critical_1pct(n));
+  std::printf("  upper tail [%.3g, %.3g]: KS D = %.4f (median +10 %%: %.4f)\n", a, b, d, d_wrong);
 }
 
 TEST(Injection, LogNormalWithoutMassInTheRangeIsAnError) {
