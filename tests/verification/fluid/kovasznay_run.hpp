@@ -17,9 +17,12 @@ struct KovasznayErrors {
   double h, u, v, p;
   int iterations;
   bool converged;
+  double residual;  // last normalised continuity residual
 };
 
-inline KovasznayErrors run_kovasznay(Index nx, bool triangles) {
+// nx x (4/3 nx) quads (or each split into two triangles); `order` is FluidParams::order (the MLS
+// degree of the face reconstruction).
+inline KovasznayErrors run_kovasznay(Index nx, bool triangles, int order = 1) {
   const double re = 40.0;
   const double pi = std::numbers::pi;
   const double lam = re / 2.0 - std::sqrt(re * re / 4.0 + 4.0 * pi * pi);
@@ -36,12 +39,13 @@ inline KovasznayErrors run_kovasznay(Index nx, bool triangles) {
   const Index ny = nx * 4 / 3;
   const mesh::Mesh m = mesh::make_channel_2d({1.5, 2.0, nx, ny, 1.0, triangles, std::nullopt});
   FluidParams prm;
+  prm.order = order;
   prm.density = 1.0;
   prm.viscosity = 1.0 / re;
   prm.relax_velocity = triangles ? 0.6 : 0.8;
   prm.relax_pressure = triangles ? 0.2 : 0.3;
   prm.outer_tolerance = 1e-9;
-  prm.max_steady_iterations = 20000;
+  prm.max_steady_iterations = order == 1 ? 20000 : 3000;
   prm.momentum_solver.rel_tolerance = 1e-8;
   prm.pressure_solver.rel_tolerance = 1e-8;
   BoundaryConditions bcs(m);
@@ -60,7 +64,8 @@ inline KovasznayErrors run_kovasznay(Index nx, bool triangles) {
           l2_error(m, s.velocity()[1], ev),
           l2_error(m, s.pressure(), ep, true),
           r.outer_iterations,
-          r.converged};
+          r.converged,
+          r.iterations.back().max_residual(2)};
 }
 
 }  // namespace frazil::fluid::testing

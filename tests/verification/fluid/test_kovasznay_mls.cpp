@@ -12,69 +12,13 @@
 // docs/validation/fluid.md, "MLS orders 2–3".
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstdio>
 #include <map>
-#include <numbers>
 
-#include "../../unit/fluid/convergence_fit.hpp"
-#include "fluid/fluid_solver.hpp"
+#include "kovasznay_run.hpp"
 
 namespace frazil::fluid {
 namespace {
-
-struct Errors {
-  double h, u, v, p;
-  int iterations;
-  bool converged;
-  double residual;
-};
-
-Errors run(Index nx, int order) {
-  const double re = 40.0;
-  const double pi = std::numbers::pi;
-  const double lam = re / 2.0 - std::sqrt(re * re / 4.0 + 4.0 * pi * pi);
-  const Vec3 shift(-0.5, -0.5, 0.0);
-  auto exact_u = [=](const Vec3& xm) {
-    const Vec3 x = xm + shift;
-    return Vec3(1.0 - std::exp(lam * x.x()) * std::cos(2 * pi * x.y()),
-                lam / (2 * pi) * std::exp(lam * x.x()) * std::sin(2 * pi * x.y()), 0.0);
-  };
-  auto exact_p = [=](const Vec3& xm) {
-    const Vec3 x = xm + shift;
-    return 0.5 * (1.0 - std::exp(2.0 * lam * x.x()));
-  };
-  const Index ny = nx * 4 / 3;
-  const mesh::Mesh m = mesh::make_channel_2d({1.5, 2.0, nx, ny, 1.0, false, std::nullopt});
-  FluidParams prm;
-  prm.order = order;
-  prm.density = 1.0;
-  prm.viscosity = 1.0 / re;
-  prm.relax_velocity = 0.8;
-  prm.relax_pressure = 0.3;
-  prm.outer_tolerance = 1e-9;
-  prm.max_steady_iterations = 3000;
-  prm.momentum_solver.rel_tolerance = 1e-8;
-  prm.pressure_solver.rel_tolerance = 1e-8;
-  BoundaryConditions bcs(m);
-  const PatchBc exact = PatchBc::velocity_inlet([=](const Vec3& x, Real) { return exact_u(x); });
-  for (const char* patch : {"inlet", "outlet", "bottom", "top"}) bcs.set(patch, exact);
-  FluidSolver s(m, prm, bcs);
-  const StepReport r = s.solve_steady();
-  std::vector<double> eu(static_cast<std::size_t>(m.n_cells())), ev(eu), ep(eu);
-  for (Index c = 0; c < m.n_cells(); ++c) {
-    eu[c] = testing::cell_average(m, c, [&](const Vec3& x) { return exact_u(x).x(); });
-    ev[c] = testing::cell_average(m, c, [&](const Vec3& x) { return exact_u(x).y(); });
-    ep[c] = testing::cell_average(m, c, exact_p);
-  }
-  return {testing::mesh_size(m),
-          testing::l2_error(m, s.velocity()[0], eu),
-          testing::l2_error(m, s.velocity()[1], ev),
-          testing::l2_error(m, s.pressure(), ep, true),
-          r.outer_iterations,
-          r.converged,
-          r.iterations.back().max_residual(2)};
-}
 
 struct Study {
   std::vector<double> h, u, v, p;
@@ -88,7 +32,7 @@ const Study& study(int order) {
   Study s;
   std::vector<Index> nxs{9, 12, 18, 24, 36};
   for (const Index nx : nxs) {
-    const Errors e = run(nx, order);
+    const testing::KovasznayErrors e = testing::run_kovasznay(nx, false, order);
     EXPECT_TRUE(e.converged) << nx;
     std::printf("kovasznay mls p=%d nx=%d h=%.4f L2 u=%.3e v=%.3e p=%.3e (%d it, residual %.1e)\n",
                 order, nx, e.h, e.u, e.v, e.p, e.iterations, e.residual);
