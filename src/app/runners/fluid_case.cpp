@@ -168,7 +168,7 @@ std::optional<FluidCaseErrors> run_fluid_case(RunContext& context, FluidCaseSetu
   const bool steady = context.config.get_bool("fluid.steady");
   spdlog::info(
       "{}: {} cells ({}D), {}, MLS degree {}", setup.kind, setup.mesh.n_cells(), setup.mesh.dim(),
-      steady ? "steady SIMPLE"
+      steady ? (setup.params.algorithm == "simplec" ? "steady SIMPLEC" : "steady SIMPLE")
              : fmt::format("transient {} {}", setup.params.algorithm, setup.params.time_scheme),
       setup.params.order);
   fluid::FluidSolver f(setup.mesh, setup.params, setup.boundary(setup.mesh));

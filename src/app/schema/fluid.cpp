@@ -38,7 +38,8 @@ void declare_fluid(config::Schema& schema) {
       .doc(
           "Pressure-velocity coupling: SIMPLE, SIMPLEC (consistent pressure-correction "
           "coefficient, Van Doormaal & Raithby 1984; steady or transient, usually with "
-          "relax_pressure = 1) or PISO (transient only; a steady solve then uses SIMPLE).");
+          "relax_pressure = 1, its default) or PISO (transient only; a steady solve then uses "
+          "SIMPLE).");
   s.enumeration("time_scheme", {"bdf1", "bdf2"})
       .default_value("bdf1")
       .doc("Time discretisation: backward Euler (bdf1) or second-order backward (bdf2).");
@@ -47,10 +48,12 @@ void declare_fluid(config::Schema& schema) {
       "1 is the robust second-order baseline; 2 and 3 add deferred high-order corrections "
       "(docs/validation/fluid.md, MLS orders 2-3).");
   s.real("relax_pressure", "-")
-      .greater_than(0.0)
+      .min(0.0)
       .max(1.0)
-      .default_value(0.3)
-      .doc("Under-relaxation of the pressure correction (SIMPLEC: 1 is the usual value).");
+      .default_value(0.0)
+      .doc(
+          "Under-relaxation of the pressure correction; 0 takes the algorithm's default "
+          "(SIMPLE 0.3, SIMPLEC 1).");
 }
 
 }  // namespace frazil::app::schema
