@@ -182,12 +182,13 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
 
   // Side rows.
   std::vector<Real> dense(static_cast<std::size_t>(n_columns()), 0.0);
+  std::vector<std::uint8_t> marked(dense.size(), 0);
   std::vector<Index> touched;
   for (Index f = 0; f < mesh.n_faces(); ++f) {
     for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
-      append_side_row(mesh, mesh.owner(f), quad_.points[q], left_, dense, touched);
+      append_side_row(mesh, mesh.owner(f), quad_.points[q], left_, dense, marked, touched);
       if (f < ni) {
-        append_side_row(mesh, mesh.neighbour(f), quad_.points[q], right_, dense, touched);
+        append_side_row(mesh, mesh.neighbour(f), quad_.points[q], right_, dense, marked, touched);
       } else {
         right_.offset.push_back(static_cast<Index>(right_.column.size()));
       }
@@ -197,6 +198,7 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
 
 void MlsFaceReconstruction::append_side_row(const mesh::Mesh& mesh, Index cell, const Vec3& x,
                                             Rows& rows, std::vector<Real>& dense,
+                                            std::vector<std::uint8_t>& marked,
                                             std::vector<Index>& touched) const {
   const int p = options_.degree;
   const int m = mls::basis_size(dim_, p);
@@ -205,8 +207,11 @@ void MlsFaceReconstruction::append_side_row(const mesh::Mesh& mesh, Index cell, 
   std::array<Real, mls::kMaxBasisSize> taylor{};
   for (int c = 1; c < m; ++c) taylor[c] = (monomial(dim_, c, r) - mu[c]) / factorial_of(dim_, c);
   touched.clear();
-  auto add = [&](Index col, Real v) {
-    if (std::find(touched.begin(), touched.end(), col) == touched.end()) touched.push_back(col);
+  auto add = [&](Index col, Real v) {  // marked[]: a linear, not quadratic, duplicate check
+    if (!marked[col]) {
+      marked[col] = 1;
+      touched.push_back(col);
+    }
     dense[col] += v;
   };
   add(cell, 1.0);
@@ -221,6 +226,7 @@ void MlsFaceReconstruction::append_side_row(const mesh::Mesh& mesh, Index cell, 
     rows.column.push_back(col);
     rows.coeff.push_back(dense[col]);
     dense[col] = 0.0;
+    marked[col] = 0;
   }
   rows.offset.push_back(static_cast<Index>(rows.column.size()));
 }

@@ -27,6 +27,7 @@
 //     Real uL = rec.value_left(q, field), uR = rec.value_right(q, field);
 //     Vec3 g = rec.gradient(q, field);
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -89,7 +90,8 @@ class MlsFaceReconstruction {
     return s;
   }
   void append_side_row(const mesh::Mesh& mesh, Index cell, const Vec3& x, Rows& rows,
-                       std::vector<Real>& dense, std::vector<Index>& touched) const;
+                       std::vector<Real>& dense, std::vector<std::uint8_t>& marked,
+                       std::vector<Index>& touched) const;
 
   MlsReconstructionOptions options_;
   Index n_cells_ = 0;
