@@ -15,10 +15,16 @@
 //     sits in the wall-adjacent cells (wall-normal pressure-gradient error O(1), not decreasing
 //     with h, proportional to mu) — a boundary-layer error of width h that caps the L2 order at
 //     1.5. See the validation notes for what was ruled out.
-//   tets, order 1: velocity 1.98 passes, pressure 0.36 fails: L2 p 1.22 ... 0.75, no convergence,
-//     the same wall-layer pattern with a wall-cell gradient error growing like 1/h (DISABLED_,
-//     67 s). SIMPLE converges on tets only because the test removes the net boundary flux of the
-//     face-centroid data (below).
+//   Cause (measured with a scratch Rhie–Chow): the linear face-velocity interpolation in the
+//     Rhie–Chow flux. In a wall cell the exact wall flux does not cancel its interior-face error
+//     (u_nn h^2/8 on hexes, O(h) skewness on tets) and continuity is closed by the Rhie–Chow
+//     pressure term, D_f ~ h^2/mu: a wall-normal grad p error ~ mu (face error)/h^2. A quadratic
+//     (Hermite) face correction gives hexes 1.70 on 8..16 (gate missed by 3e-4; 1.81 on 8..24)
+//     but breaks MLS degree 3 unless limited to order 1 (not done: needs an order flag).
+//   tets, order 1: velocity 2.02 passes, pressure 1.41 fails (before the Rhie–Chow skewness term,
+//     rhie_chow.cpp: 0.36, no convergence): L2 p 0.73, 0.42, 0.28, 0.16 (DISABLED_, 70 s). SIMPLE
+//     converges on tets only because the test removes the net boundary flux of the face-centroid
+//     data (below); that uniform O(h^2) normal velocity is itself a wall-cell continuity defect.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -222,8 +228,8 @@ TEST(EthierSteinman3d, DISABLED_Order1HexesPressureSecondOrder) {
   EXPECT_GE(study(false, 1, kHexLevels).op, 1.7);
 }
 
-// Known failure (2026-12-17): velocity order 1.98 on n = 4, 6, 8, 12 (6 n^3 tets), pressure L2
-// error 1.22, 0.97, 0.85, 0.75 (order 0.36), wall-cell gradient error growing like 1/h; 67 s.
+// Known failure (2026-12-17): velocity order 2.02 on n = 4, 6, 8, 12 (6 n^3 tets), pressure L2
+// error 0.73, 0.42, 0.28, 0.16 (order 1.41; 0.36 before the Rhie–Chow skewness term); 70 s.
 TEST(EthierSteinman3d, DISABLED_Order1TetsSecondOrder) {
   const Study& s = study(true, 1, {4, 6, 8, 12});
   EXPECT_GE(s.ov, 1.7);
