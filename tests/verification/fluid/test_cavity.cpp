@@ -74,21 +74,26 @@ TEST(CavitySimplec, ConvergesToTheSimpleSolution) {
   EXPECT_LE(du, 1e-7);
 }
 
+// The order-2 gates' settings: SIMPLEC with its own pressure relaxation (1).
+testing::CavitySetup order2_simplec(Index n, double re) {
+  testing::CavitySetup cs;
+  cs.n = n;
+  cs.re = re;
+  cs.order = 2;
+  cs.algorithm = "simplec";
+  cs.relax_p = 0.0;
+  cs.relax_u = kSimplecRelaxU;
+  cs.pressure_tolerance = kSimplecPressureTolerance;
+  return cs;
+}
+
 // Disabled (fails, docs/validation/fluid.md cavity section): at order 2 and Re = 100 the
 // residual reaches 1e-6 in ~150 iterations and then rises again; on 64^2 it does not reach the
 // 1e-7 outer tolerance in 20000 iterations (236 s CPU), where max|v - v_Ghia| = 0.0101 > 0.01
 // (0.0095 when the residual first reached 1e-6). On 32^2 the same slow mode converges after
 // ~2700 iterations without changing the profiles. Cause not found yet.
 TEST(CavityRe100, DISABLED_Order2Quads64MatchesGhia) {
-  testing::CavitySetup cs;
-  cs.n = 64;
-  cs.re = 100.0;
-  cs.order = 2;
-  cs.algorithm = "simplec";
-  cs.relax_p = 0.0;
-  cs.relax_u = kSimplecRelaxU;
-  cs.pressure_tolerance = kSimplecPressureTolerance;
-  const testing::CavityResult r = testing::run_cavity(cs);
+  const testing::CavityResult r = testing::run_cavity(order2_simplec(64, 100.0));
   print("cavity Re=100 64^2 order 2 SIMPLEC", r);
   EXPECT_TRUE(r.converged);
   EXPECT_LE(r.max_du, 0.01);
@@ -96,15 +101,7 @@ TEST(CavityRe100, DISABLED_Order2Quads64MatchesGhia) {
 }
 
 TEST(CavityRe1000, Order2Quads128MatchesGhia) {
-  testing::CavitySetup cs;
-  cs.n = 128;
-  cs.re = 1000.0;
-  cs.order = 2;
-  cs.algorithm = "simplec";
-  cs.relax_p = 0.0;
-  cs.relax_u = kSimplecRelaxU;
-  cs.pressure_tolerance = kSimplecPressureTolerance;
-  const testing::CavityResult r = testing::run_cavity(cs);
+  const testing::CavityResult r = testing::run_cavity(order2_simplec(128, 1000.0));
   print("cavity Re=1000 128^2 order 2 SIMPLEC", r);
   EXPECT_TRUE(r.converged);
   EXPECT_LE(r.max_du, 0.02);
