@@ -16,6 +16,7 @@ FvGeometry build_fv_geometry(const mesh::Mesh& mesh) {
   g.r_owner.resize(static_cast<std::size_t>(nf));
   g.r_neighbour.assign(static_cast<std::size_t>(nf), Vec3::Zero());
   g.wall_distance.assign(static_cast<std::size_t>(nf), 0.0);
+  g.skew.assign(static_cast<std::size_t>(nf), Vec3::Zero());
   for (Index f = 0; f < nf; ++f) {
     const Vec3& s = mesh.face_area_vector(f);
     const Vec3& xf = mesh.face_centroid(f);
@@ -34,7 +35,10 @@ FvGeometry build_fv_geometry(const mesh::Mesh& mesh) {
     if (internal) {
       const Vec3& xn = mesh.cell_centroid(mesh.neighbour(f));
       g.r_neighbour[f] = xf - xn;
-      g.weight[f] = s.dot(xn - xf) / ds;
+      const Real w = s.dot(xn - xf) / ds;
+      g.weight[f] = w;
+      const Vec3 skew = xf - (w * xp + (1.0 - w) * xn);
+      if (skew.squaredNorm() > 1e-20 * d.squaredNorm()) g.skew[f] = skew;
     } else {
       g.wall_distance[f] = ds / s.norm();
     }

@@ -5,6 +5,9 @@
 // (Jasak 1996): S_f = E_f + T_f, E_f = (|S_f|^2 / (d . S_f)) d, so that
 //   grad(phi)_f . S_f ~= |S_f|^2/(d . S_f) (phi_N - phi_P) + grad(phi)_f . T_f.
 // Linear interpolation weight w_f = (S . (x_N - x_f)) / (S . d): phi_f = w phi_P + (1-w) phi_N.
+// That interpolation is the value at x'_f = w x_P + (1 - w) x_N on the line PN; the skewness
+// offset x_f - x'_f is zero on Cartesian meshes and O(h) where the face centroid lies off PN
+// (tetrahedra, split triangles); rhie_chow.cpp corrects the face velocity with it.
 
 #include <vector>
 
@@ -20,6 +23,8 @@ struct FvGeometry {
   std::vector<Vec3> r_owner;      // x_f - x_P
   std::vector<Vec3> r_neighbour;  // x_f - x_N (zero on boundary faces)
   std::vector<Real> wall_distance;  // boundary faces: (x_f - x_P) . n  (> 0)
+  std::vector<Vec3> skew;           // internal faces: x_f - (w x_P + (1 - w) x_N); zero on
+                                    // boundary faces and where below 1e-10 |d| (round-off)
 };
 
 // Throws InputError if a face has d . S <= 0 (inverted or degenerate cells).

@@ -245,6 +245,7 @@ void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
   sys.a_tilde.resize(n);
   const auto& diag = sys.matrix.diagonal_positions();
   sys.consistent = prm.algorithm == "simplec";
+  sys.hermite_face_velocity = prm.order == 1;
   sys.neighbour_sum.assign(n, 0.0);
   const auto off = sys.matrix.row_offsets();
   for (Index c = 0; c < nc; ++c) {

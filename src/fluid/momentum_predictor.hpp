@@ -59,6 +59,10 @@ struct MomentumSystem {
   // SIMPLEC (Van Doormaal & Raithby 1984, FluidParams::algorithm = "simplec"): the pressure
   // correction uses the consistent coefficient V / (a~ - sum_nb |a_nb|) instead of V / a~.
   bool consistent = false;
+  // Order 1 (FluidParams::order == 1): the Rhie–Chow face velocity gets the quadratic (Hermite)
+  // term -1/2 w (1 - w) (grad u_N - grad u_P) . d (rhie_chow.hpp). Off for the MLS orders, whose
+  // second-order cell gradients would cap degree 3.
+  bool hermite_face_velocity = false;
   // Component diagonal a~_i = a_tilde + diag_extra[i].
   Real diag(int i, Index c) const { return a_tilde[c] + diag_extra[i][c]; }
   // Consistent diagonal a~_i - sum_nb |a_nb| (SIMPLEC), floored at kConsistentFloor a~_i: with

@@ -62,20 +62,21 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
     out.p_coeff[f] = rho * df * g.coeff[f];
     out.flux[f] = rho * uf.dot(s) - out.p_coeff[f] * (st.p[N] - st.p[P]) + rho * df * gp.dot(e) +
                   memory(f, tc_f / a_f);
-    // Skewness: the linear interpolation is the value at x'_f = w x_P + (1 - w) x_N, which lies
-    // O(h) from x_f where the face centroid is off the line PN (tetrahedra): carry it to x_f with
-    // the interpolated velocity gradient (an O(h) face-velocity error in the wall cells needs an
-    // O(mu/h) wall-normal pressure gradient error to close continuity there: Ethier-Steinman on
-    // tets, docs/validation/fluid.md). Added with kappa_f = (alpha a~_f - beta0 (rho V/dt)_f)/a~_f
-    // = a0_f/a~_f, so the converged defect stays -rho (V_f/a0_f)[...] + rho u_skew . S: free of
-    // alpha and dt. Zero on Cartesian meshes (x_f on PN).
-    const Vec3 skew =
-        mesh.face_centroid(f) - (w * mesh.cell_centroid(P) + (1.0 - w) * mesh.cell_centroid(N));
-    if (skew.squaredNorm() >
-        1e-20 * (mesh.cell_centroid(N) - mesh.cell_centroid(P)).squaredNorm()) {
+    // Face-velocity corrections (header): skewness, x'_f -> x_f with the interpolated gradient,
+    // and at order 1 the Hermite term -1/2 w (1 - w) (grad u_N - grad u_P) . d; both added with
+    // kappa_f = (alpha a~_f - beta0 (rho V/dt)_f)/a~_f = a0_f/a~_f so that the converged defect
+    // stays -rho (V_f/a0_f)[...] + rho u_corr . S, free of alpha and dt.
+    const Vec3& skew = g.skew[f];
+    const bool skewed = skew.x() != 0.0 || skew.y() != 0.0 || skew.z() != 0.0;
+    if (skewed || sys.hermite_face_velocity) {
+      const Vec3 d = mesh.cell_centroid(N) - mesh.cell_centroid(P);
+      const Real hw = -0.5 * w * (1.0 - w);
       Vec3 du = Vec3::Zero();
       for (int i = 0; i < dim; ++i) {
-        du[i] = (w * st.grad_u[i][P] + (1.0 - w) * st.grad_u[i][N]).dot(skew);
+        const Vec3& gp_u = st.grad_u[i][P];
+        const Vec3& gn_u = st.grad_u[i][N];
+        if (skewed) du[i] += (w * gp_u + (1.0 - w) * gn_u).dot(skew);
+        if (sys.hermite_face_velocity) du[i] += hw * (gn_u - gp_u).dot(d);
       }
       const Real kappa = (sys.alpha * a_f - sys.time.beta0 * tc_f) / a_f;
       out.flux[f] += rho * kappa * du.dot(s);

@@ -22,6 +22,28 @@
 // O(h^2) for smooth p and O(1) on a checkerboard. Boundary faces: fixed flux rho u_b . S on
 // velocity (Dirichlet) faces, 0 on walls/symmetry, the same interpolation with the owner values
 // (zero gradient) on pressure faces.
+//
+// Face-velocity corrections. The linear interpolation u_f = w u_P + (1 - w) u_N is the value at
+// x'_f = w x_P + (1 - w) x_N and, for smooth u along PN, off by -1/2 w (1 - w) (d.grad)^2 u
+// (d = x_N - x_P). In an interior cell these O(h^2) face errors cancel between opposite faces;
+// in a wall cell continuity balances them against the exact wall flux, and only the pressure
+// term D_f [...], D_f ~ h^2/mu, can close it: an O(mu) wall-normal pressure-gradient error in
+// the wall layer, pressure order 1.5 (Ethier–Steinman 3D hexes, docs/validation/fluid.md). The
+// interior face flux therefore adds rho kappa_f u_corr . S_f with
+//
+//   u_corr,i = (w grad u_i,P + (1 - w) grad u_i,N) . (x_f - x'_f)          (skewness)
+//            - 1/2 w (1 - w) (grad u_i,N - grad u_i,P) . d              (Hermite, order 1 only)
+//
+//   kappa_f = (alpha a~_f - beta0 (rho V/dt)_f) / a~_f = a0_f / a~_f,
+//
+// so the converged defect is -rho (V_f/a0_f)[...] + rho u_corr . S, independent of alpha and dt
+// like the rest. The skewness offset (FvGeometry::skew) is zero on Cartesian meshes and O(h) on
+// tetrahedra and split triangles, where it is the dominant wall-cell error. The Hermite term is
+// the quadratic (cubic Hermite) interpolation from the two cell values and gradients: exact to
+// O(h^3) only with exact gradients; the least-squares gradients are second order, so it leaves
+// an O(h^3) face error. That is a gain at order 1 (O(h^2) linear error) but caps the MLS degree
+// 3 path (Kovasznay MLS, velocity order 3.0 instead of >= 3.7), hence
+// MomentumSystem::hermite_face_velocity is set only when FluidParams::order == 1.
 
 #include <vector>
 
