@@ -11,6 +11,7 @@ add_library(frazil_fluid
   momentum_predictor.cpp
   monitors.cpp
   piso_solver.cpp
+  porous_jump.cpp
   pressure_corrector.cpp
   pump_curve_inlet.cpp
   rhie_chow.cpp

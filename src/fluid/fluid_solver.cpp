@@ -1,5 +1,6 @@
 #include "fluid/fluid_solver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -56,7 +57,9 @@ void FluidSolver::ensure_operators() {
     u_mask[k] = b.velocity_kind[k] != FaceVelocityBc::zero_gradient ? 1 : 0;
   }
   grad_u_op_ = std::make_unique<LeastSquaresGradient>(*mesh_, u_mask);
-  grad_p_op_ = std::make_unique<LeastSquaresGradient>(*mesh_, p_mask);
+  auto grad_p_ls = std::make_unique<LeastSquaresGradient>(*mesh_, p_mask);
+  if (porous_jump_) porous_jump_->bind_gradient(*grad_p_ls);
+  grad_p_op_ = std::move(grad_p_ls);
   if (params_.order >= 2) {  // MLS degree p: method.md §1.7-1.10, mls_gradient.hpp
     MlsReconstructionOptions mo;
     mo.degree = params_.order;
@@ -105,6 +108,7 @@ void FluidSolver::set_initial_condition(const VectorField& u, const ScalarField&
   state_.u = u;
   state_.p = p;
   state_.u_prev_iter = u;
+  std::fill(jump_.begin(), jump_.end(), 0.0);  // p is taken to hold no jump at the zone
   fluxes_from_velocity();
   ensure_operators();
   update_pressure_gradient();
@@ -184,6 +188,19 @@ void FluidSolver::set_momentum_source(const VectorField& s_u, std::span<const Re
   state_.source_implicit.assign(s_p.begin(), s_p.end());
 }
 
+void FluidSolver::set_porous_jump(std::span<const Index> faces, const PorousJumpParams& params) {
+  if (params_.order != 1) {
+    throw InputError("fluid.order = " + std::to_string(params_.order) +
+                     ": the porous jump zone (filter medium resistance) supports order 1 only");
+  }
+  porous_jump_ =
+      std::make_unique<PorousJump>(*mesh_, faces, params, params_.viscosity, params_.density);
+  jump_.assign(porous_jump_->faces().size(), 0.0);  // the pressure field holds no jump yet
+  operators_dirty_ = true;
+  ensure_operators();
+  update_pressure_gradient();
+}
+
 void FluidSolver::update_velocity_gradients() {
   const mesh::Mesh& m = *mesh_;
   const Index ni = m.n_internal_faces();
@@ -206,6 +223,9 @@ void FluidSolver::update_velocity_gradients() {
 
 void FluidSolver::update_pressure_gradient() {
   grad_p_op_->apply(state_.p, state_.boundary.pressure, state_.grad_p);
+  // The stencil entries across the zone carry p -+ J, J the jump the field p holds (jump_,
+  // relaxed with p in correct(); porous_jump.hpp).
+  if (porous_jump_) porous_jump_->add_to_gradient(jump_, state_.grad_p);
 }
 
 TimeDiscretisation FluidSolver::begin_step(Real dt) {
@@ -258,6 +278,7 @@ void FluidSolver::correct(Real alpha_p, IterationReport& report) {
   const mesh::Mesh& m = *mesh_;
   compute_hbya(m, momentum_, state_.u, h_rest_by_a_, hbya_);
   predict_face_fluxes(m, geom_, params_.density, momentum_, state_, h_rest_by_a_, prediction_);
+  if (porous_jump_) porous_jump_->apply_to_prediction(geom_, state_.flux, prediction_);
   if (mls_flux_) {  // order >= 2: Gauss-point fluxes (mls_flux_correction.hpp)
     mls_flux_->apply(m, geom_, params_.density, h_rest_by_a_, state_.boundary, &bcs_,
                      state_.time + momentum_.time.dt, prediction_.flux);
@@ -275,6 +296,15 @@ void FluidSolver::correct(Real alpha_p, IterationReport& report) {
   report.mass_imbalance = pr.mass_imbalance;
   report.pressure_iterations += pr.iterations;
   report.linear_solvers_converged = report.linear_solvers_converged && pr.converged;
+  if (porous_jump_) {
+    // The corrected flux makes p + p' jump by J_lin(F) at the zone, so p' jumps by
+    // J_lin - jump_: grad p + grad p' sees J_lin, p + alpha_p p' holds jump_ + alpha_p (J_lin -
+    // jump_). state_.flux is still the previous iterate (the linearisation point).
+    porous_jump_->linearised_jumps(state_.flux, prediction_.flux, jump_work_);
+    for (std::size_t k = 0; k < jump_work_.size(); ++k) jump_work_[k] -= jump_[k];
+    porous_jump_->add_to_gradient(jump_work_, grad_p_prime_);
+    for (std::size_t k = 0; k < jump_work_.size(); ++k) jump_[k] += alpha_p * jump_work_[k];
+  }
   state_.flux = prediction_.flux;
   // u = HbyA - (V/a~_i) grad(p + p'); p += alpha_p p'.
   for (int i = 0; i < m.dim(); ++i) {

@@ -9,6 +9,7 @@
 //   fluid.set_viscosity_field(mu);                   // mixture viscosity per cell [Pa s]
 //   fluid.set_porous_sink(inv_K, beta);              // a_P += V (mu/K + beta |U|)
 //   fluid.set_momentum_source(S_u, S_p);             // f = S_u - S_p u  [N/m^3]
+//   fluid.set_porous_jump(zone.faces, {K, t, C2});   // filter medium: dp = R(u_n) u_n
 //   StepReport r = fluid.step(dt);                   // or fluid.solve_steady()
 //   fluid.velocity(), fluid.pressure(), fluid.face_mass_flux(), fluid.pressure_gradient()
 //   fluid.flow_rate("outlet"), fluid.pressure_drop("inlet", "outlet")
@@ -29,6 +30,7 @@
 #include "fluid/gradient.hpp"
 #include "fluid/mls_flux_correction.hpp"
 #include "fluid/momentum_predictor.hpp"
+#include "fluid/porous_jump.hpp"
 #include "fluid/rhie_chow.hpp"
 #include "fluid/step_report.hpp"
 #include "linalg/linear_solver.hpp"
@@ -60,6 +62,12 @@ class FluidSolver {
   void set_porous_sink(std::span<const Real> inv_permeability, std::span<const Real> forchheimer);
   void set_momentum_source(const VectorField& explicit_source,
                            std::span<const Real> implicit_coefficient);
+  // Porous jump zone on internal faces (porous_jump.hpp): p_up - p_down = (mu t/K) u_n
+  // + 1/2 C2 rho t |u_n| u_n, mu = params().viscosity. Order 1 only: fluid.order >= 2 throws
+  // InputError, as do bad params, an empty zone, boundary faces or a zone that does not
+  // separate the domain.
+  void set_porous_jump(std::span<const Index> faces, const PorousJumpParams& params);
+  const PorousJump* porous_jump() const { return porous_jump_.get(); }
 
   // --- run ----------------------------------------------------------------------------------
   StepReport step(Real dt);   // one time step with params().algorithm
@@ -114,6 +122,8 @@ class FluidSolver {
   ScalarField p_prime_;
   GradientField grad_p_prime_;
   Real first_residual_ = 0.0;
+  std::unique_ptr<PorousJump> porous_jump_;  // null: no zone
+  std::vector<Real> jump_, jump_work_;       // the jumps the field p holds; work array
 };
 
 }  // namespace frazil::fluid

@@ -36,6 +36,13 @@ class LeastSquaresGradient final : public GradientOperator {
   void apply(std::span<const Real> cell_values, std::span<const Real> boundary_values,
              std::span<Vec3> grad) const override;
 
+  // The stencil, for corrections linear in the stencil values (porous_jump.hpp adds a known
+  // jump to the entries across a zone): cell c has entries k in [offset[c], offset[c + 1]),
+  // grad_c = sum_k coeff[k] (phi_k - phi_c), phi_k the value of source[k].
+  std::span<const Index> stencil_offset() const { return offset_; }
+  std::span<const Index> stencil_source() const { return source_; }
+  std::span<const Vec3> stencil_coeff() const { return coeff_; }
+
  private:
   // Stencil entry: source >= 0 is a cell id, source < 0 is boundary face -(source + 1).
   std::vector<Index> offset_;

@@ -8,3 +8,6 @@ frazil_add_test(NAME test_fluid_kovasznay_mls LABEL verification
 frazil_add_test(NAME test_fluid_manufactured_3d LABEL verification
   SOURCES test_manufactured_3d.cpp
   LIBS frazil_fluid)
+frazil_add_test(NAME test_fluid_porous_jump LABEL verification
+  SOURCES test_porous_jump.cpp
+  LIBS frazil_fluid)
