@@ -32,8 +32,21 @@ std::string_view interpolation_name(InterpolationKind kind) {
 VelocityInterpolator::VelocityInterpolator(const mesh::Mesh& mesh, InterpolationKind kind,
                                            const MlsInterpolationOptions& mls)
     : mesh_(&mesh), kind_(kind) {
-  if (kind == InterpolationKind::mls) mls_ = std::make_unique<MlsPointInterpolator>(mesh, mls);
   const Index n = mesh.n_cells();
+  if (kind == InterpolationKind::mls) {
+    mls_ = std::make_unique<MlsPointInterpolator>(mesh, mls);
+  }
+  if (kind == InterpolationKind::mls && !mls.cell_averages) {
+    // The shape functions at the centroids do not depend on u: computed once.
+    centroid_phi_offset_.assign(1, 0);
+    std::vector<Real> phi;
+    for (Index c = 0; c < n; ++c) {
+      mls_->shape_functions(mesh.cell_centroid(c), c, phi);
+      centroid_phi_.insert(centroid_phi_.end(), phi.begin(), phi.end());
+      centroid_phi_offset_.push_back(static_cast<Index>(centroid_phi_.size()));
+    }
+    anchor_.assign(static_cast<std::size_t>(n), Vec3::Zero());
+  }
   inv_moment_.assign(static_cast<std::size_t>(n), Mat3::Zero());
   grad_.assign(static_cast<std::size_t>(n), Mat3::Zero());
   u_.assign(static_cast<std::size_t>(n), Vec3::Zero());
@@ -73,6 +86,17 @@ void VelocityInterpolator::update(const fluid::VectorField& u) {
   const Index n = mesh_->n_cells();
   for (Index c = 0; c < n; ++c) u_[static_cast<std::size_t>(c)] = u.at(c);
   if (kind_ == InterpolationKind::host_cell) return;
+  if (!anchor_.empty()) {
+    for (Index c = 0; c < n; ++c) {  // anchor: u_c - u_MLS(x_c)
+      const std::span<const Index> st = mls_->stencil(c);
+      Vec3 at_centroid = Vec3::Zero();
+      for (std::size_t j = 0; j < st.size(); ++j) {
+        at_centroid += centroid_phi_[static_cast<std::size_t>(centroid_phi_offset_[c]) + j] *
+                       u_[static_cast<std::size_t>(st[j])];
+      }
+      anchor_[static_cast<std::size_t>(c)] = u_[static_cast<std::size_t>(c)] - at_centroid;
+    }
+  }
   for (Index c = 0; c < n; ++c) {
     Mat3 rhs = Mat3::Zero();  // sum w d (u_n - u_c)^T
     const Vec3 uc = u_[static_cast<std::size_t>(c)];
@@ -89,7 +113,9 @@ void VelocityInterpolator::update(const fluid::VectorField& u) {
 Vec3 VelocityInterpolator::at(const Vec3& x, Index host) const {
   const auto h = static_cast<std::size_t>(host);
   if (kind_ == InterpolationKind::host_cell) return u_[h];
-  if (kind_ == InterpolationKind::mls) return mls_->at(x, host, u_);
+  if (kind_ == InterpolationKind::mls) {
+    return anchor_.empty() ? mls_->at(x, host, u_) : mls_->at(x, host, u_) + anchor_[h];
+  }
   return u_[h] + grad_[h] * (x - mesh_->cell_centroid(host));
 }
 

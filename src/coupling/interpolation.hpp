@@ -8,9 +8,21 @@
 //              uses for its linear reconstruction), extended to the neighbours' neighbours
 //              where the face neighbours do not span the space (corner triangles).
 //              Exact for linear fields.
-//   mls        MLS interpolation u(x_p) = sum_j phi_j(x_p) u_j over a cell-centre stencil of
-//              the host cell, phi the shape functions of src/mls (degree 2 by default: exact
-//              for quadratic fields, error O(h^3)); mls_interpolation.hpp.
+//   mls        MLS interpolation anchored on the host cell's value (the "Taylor expansion with
+//              MLS derivatives" of method.md §4.3, to all orders of the approximant):
+//                u(x_p) = u_I + [u_MLS(x_p) - u_MLS(x_I)],  u_MLS(x) = sum_j phi_j(x) u_j
+//              over a cell-centre stencil of the host cell I, phi the shape functions of src/mls
+//              (degree 2 by default: exact for quadratic fields, error O(h^3), since
+//              u_I - u_MLS(x_I) = O(h^3) for centroid values); mls_interpolation.hpp.
+//              Why anchored: the plain approximant u_MLS(x_p) spans ~4 cells and nearly
+//              annihilates cell-scale modes (a checkerboard gives ~0 at the centroids), so the
+//              drag of a dense deposit, where it is the dominant momentum term, did not resist
+//              them: in the filter case the deposit column's velocity oscillated between -0.5
+//              and +0.3 m/s and the pressure drop came out 3x that of taylor and host_cell
+//              (docs/performance/coupling.md). Anchored, u(x_I) = u_I exactly for any field.
+//              With cell-average values (MlsInterpolationOptions::cell_averages, not used by the
+//              coupled step, whose values are centroid values) the plain approximant is used:
+//              anchoring would need the approximant's average over I, not its centroid value.
 //   host_cell  zeroth order (the host cell's value): the baseline of the tests.
 // Measured error orders and cost per particle: docs/performance/coupling.md and
 // tests/unit/coupling/test_coupling_interpolation.cpp.
@@ -57,6 +69,9 @@ class VelocityInterpolator {
   std::vector<Vec3> u_;
   std::vector<Mat3> grad_;
   std::unique_ptr<MlsPointInterpolator> mls_;
+  std::vector<Real> centroid_phi_;  // phi_j(x_I) per cell, CSR like mls_->stencil
+  std::vector<Index> centroid_phi_offset_;
+  std::vector<Vec3> anchor_;  // u_I - u_MLS(x_I); empty: not anchored
 };
 
 }  // namespace frazil::coupling

@@ -231,6 +231,37 @@ TEST(MlsInterpolation, OneSidedStencilAtWallsAndCornersStaysExact) {
   }
 }
 
+// A checkerboard is the mode a dense deposit's drag must resist (the drag is the dominant
+// momentum term there). The plain MLS approximant spans ~4 cells and nearly annihilates it at
+// the centroids; the anchored interpolation u_I + [u_MLS(x) - u_MLS(x_I)] returns every cell's
+// own value at its centroid, for this and any other field.
+TEST(MlsInterpolation, AnchoredOnTheHostValueSoACheckerboardIsSeen) {
+  const int n = 8;
+  for (const MeshCase& mc : {kMeshes[0], kMeshes[2]}) {
+    SCOPED_TRACE(mc.name);
+    const mesh::Mesh m = mc.make(n);
+    fluid::VectorField board(m.n_cells());
+    for (Index c = 0; c < m.n_cells(); ++c) {
+      const Vec3 x = m.cell_centroid(c) * n;
+      const int parity = (static_cast<int>(x[0]) + static_cast<int>(x[1]) +
+                          (m.dim() == 3 ? static_cast<int>(x[2]) : 0)) %
+                         2;
+      board.set(c, Vec3(parity == 0 ? 1.0 : -1.0, 0, 0));
+    }
+    VelocityInterpolator interp(m, InterpolationKind::mls);
+    interp.update(board);
+    std::vector<Vec3> values(static_cast<std::size_t>(m.n_cells()));
+    for (Index c = 0; c < m.n_cells(); ++c) values[c] = board.at(c);
+    Real plain_max = 0.0;
+    for (Index c = 0; c < m.n_cells(); ++c) {
+      EXPECT_NEAR(interp.at(m.cell_centroid(c), c)[0], board.at(c)[0], 1e-12);
+      plain_max = std::max(plain_max, std::abs(interp.mls()->at(m.cell_centroid(c), c, values)[0]));
+    }
+    // What the anchoring fixes: the plain approximant sees at most half of the mode.
+    EXPECT_LT(plain_max, 0.5);
+  }
+}
+
 TEST(TaylorInterpolation, LinearExactQuadraticNot) {
   for (const MeshCase& mc : kMeshes) {
     SCOPED_TRACE(mc.name);
