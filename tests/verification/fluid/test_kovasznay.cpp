@@ -5,9 +5,9 @@
 // Status (order-1 path): quads give u 1.91, v 2.03, p 1.87 since the boundary treatment was
 // made second order (issue #6: quadratic least-squares gradient at one-sided stencils,
 // gradient.hpp; second-order wall gradient, boundary_face_gradient); before it p was 1.41.
-// Split triangles converge (they diverged at nx = 24 before) but stay below the gate: kept as a
-// DISABLED_ test so it stays visible and runnable with --gtest_also_run_disabled_tests; see
-// docs/validation/fluid.md.
+// Split triangles (they diverged at nx = 24 before the boundary work) reach the gate since the
+// order-1 Hermite and skewness terms of the Rhie–Chow face velocity (rhie_chow.hpp): u 2.05,
+// v 2.06, p 1.89 (p was 1.62 without); see docs/validation/fluid.md.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -55,9 +55,9 @@ TEST(Kovasznay, Order1QuadsPressureSecondOrder) {
   EXPECT_GE(testing::fitted_order(s.h, s.p), 1.7);
 }
 
-// Known failure: converges now, u 1.80 and v 1.89 pass, p 1.62 (1.29 on the finest pair); see
-// docs/validation/fluid.md.
-TEST(Kovasznay, DISABLED_Order1TrianglesSecondOrder) {
+// Was p 1.62 (1.29 on the finest pair) before the Hermite face-velocity term; now 1.89 (finest
+// pair 1.59, 24 -> 48 needs 1882 SIMPLE iterations: 55 s of the suite on one core).
+TEST(Kovasznay, Order1TrianglesSecondOrder) {
   const Study& s = study(true);
   EXPECT_GE(testing::fitted_order(s.h, s.u), 1.7);
   EXPECT_GE(testing::fitted_order(s.h, s.v), 1.7);

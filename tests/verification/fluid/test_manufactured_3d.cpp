@@ -11,18 +11,16 @@
 // degree 2: velocity >= 3 - 0.3, pressure >= 2 - 0.3 with the classical Rhie–Chow term).
 //
 // Status (2026-12-17; numbers in docs/validation/fluid.md, "3D manufactured solution"):
-//   hexes, order 1: velocity 2.07 passes; pressure 1.46 fails (DISABLED_): the pressure error
-//     sits in the wall-adjacent cells (wall-normal pressure-gradient error O(1), not decreasing
-//     with h, proportional to mu) — a boundary-layer error of width h that caps the L2 order at
-//     1.5. See the validation notes for what was ruled out.
-//   Cause (measured with a scratch Rhie–Chow): the linear face-velocity interpolation in the
-//     Rhie–Chow flux. In a wall cell the exact wall flux does not cancel its interior-face error
-//     (u_nn h^2/8 on hexes, O(h) skewness on tets) and continuity is closed by the Rhie–Chow
-//     pressure term, D_f ~ h^2/mu: a wall-normal grad p error ~ mu (face error)/h^2. A quadratic
-//     (Hermite) face correction gives hexes 1.70 on 8..16 (gate missed by 3e-4; 1.81 on 8..24)
-//     but breaks MLS degree 3 unless limited to order 1 (not done: needs an order flag).
-//   tets, order 1: velocity 2.02 passes, pressure 1.41 fails (before the Rhie–Chow skewness term,
-//     rhie_chow.cpp: 0.36, no convergence): L2 p 0.73, 0.42, 0.28, 0.16 (DISABLED_, 70 s). SIMPLE
+//   hexes, order 1: velocity 2.08, pressure 1.81 on n = 12, 16, 24 (meshes 8 ... 24). Before the
+//     Hermite face-velocity term (rhie_chow.hpp, order 1 only) the pressure was 1.46 on 8 ... 16:
+//     the linear Rhie–Chow face velocity is off by u_nn h^2/8, which cancels between opposite
+//     faces of an interior cell but not against the exact wall flux of a wall cell, where the
+//     Rhie–Chow pressure term, D_f ~ h^2/mu, closes continuity with an O(mu) wall-normal
+//     grad p error (an O(h) pressure layer, L2 order 1.5). With the term the wall-cell grad p
+//     error falls (0.42, 0.24, 0.17, 0.10 rms); on 8 ... 16 the fit is 1.699 (pairwise 1.65,
+//     1.78, 1.83 towards 2), hence the 24^3 mesh.
+//   tets, order 1: velocity 2.02 passes, pressure fails (DISABLED_): 0.36 without face-velocity
+//     corrections, 1.41 with the skewness term, 1.50 with the Hermite term as well. SIMPLE
 //     converges on tets only because the test removes the net boundary flux of the face-centroid
 //     data (below); that uniform O(h^2) normal velocity is itself a wall-cell continuity defect.
 #include <gtest/gtest.h>
@@ -216,20 +214,21 @@ TEST(EthierSteinman3d, CellRuleIntegratesCubics) {
   }
 }
 
-const std::vector<Index> kHexLevels{4, 8, 12, 16};
+// One study for both hex gates (cached): fitted on 12, 16, 24.
+const std::vector<Index> kHexLevels{8, 12, 16, 24};
 
 TEST(EthierSteinman3d, Order1HexesVelocitySecondOrder) {
   EXPECT_GE(study(false, 1, kHexLevels).ov, 1.7);
 }
 
-// Known failure (2026-12-17): 1.46 on n = 8, 12, 16 (1.49 on 8, 16, 24); the error is a wall
-// layer (see the header comment and docs/validation/fluid.md).
-TEST(EthierSteinman3d, DISABLED_Order1HexesPressureSecondOrder) {
+// Was 1.46 on 8, 12, 16 before the order-1 Hermite face-velocity term (rhie_chow.hpp).
+TEST(EthierSteinman3d, Order1HexesPressureSecondOrder) {
   EXPECT_GE(study(false, 1, kHexLevels).op, 1.7);
 }
 
 // Known failure (2026-12-17): velocity order 2.02 on n = 4, 6, 8, 12 (6 n^3 tets), pressure L2
-// error 0.73, 0.42, 0.28, 0.16 (order 1.41; 0.36 before the Rhie–Chow skewness term); 70 s.
+// error 0.571, 0.341, 0.228, 0.121 (order 1.50 with the skewness and order-1 Hermite terms; 1.41
+// with the skewness term alone, 0.36 with neither); 70 s.
 TEST(EthierSteinman3d, DISABLED_Order1TetsSecondOrder) {
   const Study& s = study(true, 1, {4, 6, 8, 12});
   EXPECT_GE(s.ov, 1.7);
