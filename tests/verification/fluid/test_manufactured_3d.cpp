@@ -228,7 +228,7 @@ TEST(EthierSteinman3d, Order1HexesPressureSecondOrder) {
 
 // Known failure (2026-12-17): velocity order 2.02 on n = 4, 6, 8, 12 (6 n^3 tets), pressure L2
 // error 0.571, 0.341, 0.228, 0.121 (order 1.50 with the skewness and order-1 Hermite terms; 1.41
-// with the skewness term alone, 0.36 with neither); 70 s.
+// with the skewness term alone, 0.36 with neither); 32 s user time.
 TEST(EthierSteinman3d, DISABLED_Order1TetsSecondOrder) {
   const Study& s = study(true, 1, {4, 6, 8, 12});
   EXPECT_GE(s.ov, 1.7);
