@@ -180,6 +180,29 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
   gauss_op_ =
       mls::build_operator(builder, gauss_st, quad_.points, quad_.points, gself, oo, node_moments);
 
+  // Jump term of gradient(): eta n / ((x_N - x_P) . n), or / ((x_f - x_P) . n) on Dirichlet faces.
+  if (!(options.gradient_damping >= 0.0)) {
+    throw InputError("fluid MLS reconstruction: gradient damping " +
+                     std::to_string(options.gradient_damping) + " is negative");
+  }
+  damping_.assign(static_cast<std::size_t>(ng), Vec3::Zero());
+  boundary_column_.assign(static_cast<std::size_t>(ng), kInvalidIndex);
+  for (Index e = 0; e < n_extra(); ++e) boundary_column_[extra_gauss_[e]] = n_cells_ + e;
+  for (Index f = 0; f < mesh.n_faces() && options.gradient_damping > 0.0; ++f) {
+    if (f >= ni && dirichlet[static_cast<std::size_t>(f - ni)] == 0) continue;
+    const Vec3 nrm = mesh.face_area_vector(f).normalized();
+    const Vec3& xp = mesh.cell_centroid(mesh.owner(f));
+    const Vec3& xn = f < ni ? mesh.cell_centroid(mesh.neighbour(f)) : mesh.face_centroid(f);
+    const Real d = (xn - xp).dot(nrm);
+    if (!(d > 0.0)) {
+      throw InputError("fluid MLS reconstruction: face " + std::to_string(f) +
+                       " has a non-positive normal distance between its centroids");
+    }
+    for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
+      damping_[q] = (options.gradient_damping / d) * nrm;
+    }
+  }
+
   // Side rows.
   std::vector<Real> dense(static_cast<std::size_t>(n_columns()), 0.0);
   std::vector<std::uint8_t> marked(dense.size(), 0);
@@ -232,6 +255,14 @@ void MlsFaceReconstruction::append_side_row(const mesh::Mesh& mesh, Index cell, 
 }
 
 Vec3 MlsFaceReconstruction::gradient(Index q, std::span<const Real> field) const {
+  Vec3 g = mls_gradient(q, field);
+  if (damping_[q].isZero()) return g;
+  const Index b = boundary_column_[q];
+  const Real right = b != kInvalidIndex ? field[b] : value_right(q, field);
+  return g + (right - value_left(q, field)) * damping_[q];
+}
+
+Vec3 MlsFaceReconstruction::mls_gradient(Index q, std::span<const Real> field) const {
   Vec3 g = Vec3::Zero();
   const auto off = gauss_op_.offsets();
   for (Index nz = off[q]; nz < off[q + 1]; ++nz) {

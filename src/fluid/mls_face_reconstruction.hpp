@@ -10,7 +10,20 @@
 // reconstruction k-exact: cell averages of any polynomial of degree <= p give back that
 // polynomial at every Gauss point.
 // Gradients at Gauss points (§1.10, option A): direct MLS gradient with the kernel centred at
-// x_G and the k nearest centroids of x_G as stencil (continuous across the face).
+// x_G and the k nearest centroids of x_G as stencil (continuous across the face), optionally
+// (gradient_damping = eta > 0) plus the jump (alpha-damping) term of option B (Nishikawa 2010,
+// method.md §1.10):
+//   (grad u)_G = (grad u)_MLS(x_G) + eta [u_R(x_G) - u_L(x_G)] / ((x_N - x_P) . n) n
+// on internal faces; on Dirichlet faces u_R(x_G) = u_b(x_G) and the distance is (x_f - x_P) . n
+// (mirror ghost cell). The jump of two k-exact reconstructions vanishes for polynomials of
+// degree <= p (exactness kept) and is O(h^(p+1)) for smooth fields. Why: the least-squares MLS
+// gradient is a wide, weakly coupled operator. On uniform quads (32^2, p = 2) the normal
+// gradient at a lid Gauss point depends on the wall cell with 0.06 times the two-point weight
+// 1/(h/2) (and 0.11 on the cell below it), at an internal face with 0.23 times 1/h; as a
+// viscous flux it lets the first cell row next to a wall drift: the lid-driven cavity at
+// Re = 100 had its lid row 0.05 off on 32^2 (docs/validation/fluid.md, cavity). With
+// eta = 4/3 the weights are 1.36 and 1.29. Default 0 (plain MLS) until the Kovasznay order
+// gates are re-assessed (see docs/validation/fluid.md, cavity).
 //
 // Boundaries (§1.6): the Gauss points of faces marked Dirichlet are extra stencil nodes carrying
 // the boundary value (point values); other boundaries use the one-sided interior stencil
@@ -44,6 +57,7 @@ struct MlsReconstructionOptions {
   mls::KernelParams kernel{};    // exponential, k_m = 2, kappa = 3 (method.md §1.3)
   bool averaged_basis = true;    // k-exact form of §1.7 (false: point values at centroids)
   bool full_derivatives = true;  // full (true) or diffuse MLS derivatives (§1.4)
+  Real gradient_damping = 0.0;   // eta of the jump term of gradient() (Nishikawa's alpha: 4/3)
 };
 
 // Central moments <(x - x_c)^a>_c of every cell for |a| <= degree, ordered like the MLS basis
@@ -72,7 +86,9 @@ class MlsFaceReconstruction {
   // field.size() == n_columns().
   Real value_left(Index q, std::span<const Real> field) const { return dot(left_, q, field); }
   Real value_right(Index q, std::span<const Real> field) const { return dot(right_, q, field); }
+  // Damped gradient (see above); mls_gradient: the MLS part alone.
   Vec3 gradient(Index q, std::span<const Real> field) const;
+  Vec3 mls_gradient(Index q, std::span<const Real> field) const;
 
   // Statistics of the two MLS batches (centroid derivatives, Gauss-point gradients).
   const mls::MlsStats& cell_stats() const { return cell_op_.stats(); }
@@ -103,6 +119,10 @@ class MlsFaceReconstruction {
   mls::MlsOperator cell_op_;   // rows = cells: derivatives up to order p at the centroids
   mls::MlsOperator gauss_op_;  // rows = Gauss points: value and gradient at x_G
   Rows left_, right_;
+  // Per Gauss point: eta n / d of the jump term (zero on boundary faces without a Dirichlet
+  // node) and the Dirichlet column of the point (kInvalidIndex: internal face or none).
+  std::vector<Vec3> damping_;
+  std::vector<Index> boundary_column_;
 };
 
 }  // namespace frazil::fluid

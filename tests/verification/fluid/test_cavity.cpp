@@ -15,6 +15,7 @@
 #include <string>
 
 #include "cavity_run.hpp"
+#include "fluid/mls_face_reconstruction.hpp"
 
 namespace frazil::fluid {
 namespace {
@@ -90,8 +91,12 @@ testing::CavitySetup order2_simplec(Index n, double re) {
 // Disabled (fails, docs/validation/fluid.md cavity section): at order 2 and Re = 100 the
 // residual reaches 1e-6 in ~150 iterations and then rises again; on 64^2 it does not reach the
 // 1e-7 outer tolerance in 20000 iterations (236 s CPU), where max|v - v_Ghia| = 0.0101 > 0.01
-// (0.0095 when the residual first reached 1e-6). On 32^2 the same slow mode converges after
-// ~2700 iterations without changing the profiles. Cause not found yet.
+// (0.0095 when the residual first reached 1e-6). Cause (measured): the plain MLS Gauss-point
+// gradient of the viscous flux hardly couples the wall cell (see CavityWallGradient below); the
+// lid row drifts (0.05 on 32^2). With the jump term (MlsReconstructionOptions::
+// gradient_damping = 4/3) this test passes (0.0048 / 0.0091, 212 iterations), but the solver
+// does not set it yet: it lowers the Kovasznay MLS fitted orders below their gates (the cavity
+// section of docs/validation/fluid.md has the numbers).
 TEST(CavityRe100, DISABLED_Order2Quads64MatchesGhia) {
   const testing::CavityResult r = testing::run_cavity(order2_simplec(64, 100.0));
   print("cavity Re=100 64^2 order 2 SIMPLEC", r);
@@ -106,6 +111,58 @@ TEST(CavityRe1000, Order2Quads128MatchesGhia) {
   EXPECT_TRUE(r.converged);
   EXPECT_LE(r.max_du, 0.02);
   EXPECT_LE(r.max_dv, 0.02);
+}
+
+// The cause of the order-2 lid-row error above, as a property of the operator: the normal
+// gradient at a lid Gauss point of the plain MLS reconstruction (p = 2, 32^2 quads) weights the
+// wall cell u_P with |dG/du_P| < 0.1 / (h/2), a tenth of the two-point difference (u_b -
+// u_P)/(h/2), so the wall flux barely holds the cell next to the wall; the jump term of
+// gradient() (gradient_damping = 4/3, Nishikawa's alpha) brings it above 1 / (h/2) while the
+// gradient stays exact for a quadratic field (cell averages, boundary point values).
+TEST(CavityWallGradient, JumpTermCouplesTheWallCell) {
+  const Index n = 32;
+  const double h = 1.0 / n;
+  const mesh::Mesh m = mesh::make_channel_2d({1.0, 1.0, n, n, 1.0, false, std::nullopt});
+  const std::vector<unsigned char> all_dirichlet(static_cast<std::size_t>(m.n_boundary_faces()), 1);
+  // f = 1 + 2x - y + x^2 - 3xy + 2y^2 and its cell averages on the uniform grid.
+  auto f = [](const Vec3& x) {
+    return 1.0 + 2.0 * x.x() - x.y() + x.x() * x.x() - 3.0 * x.x() * x.y() + 2.0 * x.y() * x.y();
+  };
+  auto grad_f = [](const Vec3& x) {
+    return Vec3(2.0 + 2.0 * x.x() - 3.0 * x.y(), -1.0 - 3.0 * x.x() + 4.0 * x.y(), 0.0);
+  };
+  for (const double eta : {0.0, 4.0 / 3.0}) {
+    MlsReconstructionOptions mo;
+    mo.degree = 2;
+    mo.gradient_damping = eta;
+    const MlsFaceReconstruction rec(m, mo, all_dirichlet);
+    std::vector<Real> field(static_cast<std::size_t>(rec.n_columns()));
+    for (Index c = 0; c < m.n_cells(); ++c) {
+      field[c] = f(m.cell_centroid(c)) + (1.0 + 2.0) * h * h / 12.0;  // <x^2> + 2 <y^2>
+    }
+    for (Index e = 0; e < rec.n_extra(); ++e) field[m.n_cells() + e] = f(rec.extra_point(e));
+    const auto& qd = rec.quadrature();
+    double exact_err = 0.0, min_wall_weight = 1e30;
+    for (Index fc = 0; fc < m.n_faces(); ++fc) {
+      for (Index q = qd.offset[fc]; q < qd.offset[fc + 1]; ++q) {
+        exact_err = std::max(exact_err, (rec.gradient(q, field) - grad_f(qd.points[q])).norm());
+      }
+      if (fc < m.n_internal_faces() || m.face_centroid(fc).y() < 1.0 - 1e-12) continue;
+      std::vector<Real> unit(static_cast<std::size_t>(rec.n_columns()), 0.0);
+      unit[m.owner(fc)] = 1.0;
+      for (Index q = qd.offset[fc]; q < qd.offset[fc + 1]; ++q) {
+        min_wall_weight = std::min(min_wall_weight, -rec.gradient(q, unit).y() * 0.5 * h);
+      }
+    }
+    std::printf("eta = %.3f: lid d(du/dy)/du_P * h/2 >= %.3f, quadratic gradient error %.1e\n", eta,
+                min_wall_weight, exact_err);
+    EXPECT_LE(exact_err, 1e-9);
+    if (eta == 0.0) {
+      EXPECT_LT(std::abs(min_wall_weight), 0.1);
+    } else {
+      EXPECT_GE(min_wall_weight, 1.0);
+    }
+  }
 }
 
 double env_or(const char* name, double fallback) {
