@@ -108,6 +108,44 @@ TEST(PorousJump, PlugFlowInertialJumpTriangles) {
   expect_plug(plug_flow(true, kC2), 2.0 * kDarcyJump);
 }
 
+// Transient algorithms (the jump state relaxed with alpha_p = 1 in PISO, the time terms in
+// D_f): plug flow from rest, 20 steps of CFL 0.4; incompressible plug flow is steady from the
+// first step, so the exact solution is the steady one at every step.
+TEST(PorousJump, TransientPisoAndSimpleReachTheJump) {
+  const double U = 0.01, mu = 1e-3, rho = 1000.0, K = 1e-8, t = 1e-3;
+  const double J = mu * t / K * U + 0.5 * kC2 * rho * t * U * U;
+  for (const char* algorithm : {"piso", "simple"}) {
+    const mesh::Mesh m = mesh::make_channel_2d({1.0, 0.2, 40, 8, 1.0, true, 0.5});
+    FluidParams prm;
+    prm.density = rho;
+    prm.viscosity = mu;
+    prm.algorithm = algorithm;
+    prm.piso_correctors = 3;
+    prm.relax_velocity = 0.9;
+    prm.max_outer_iterations = 50;
+    prm.outer_tolerance = 1e-9;
+    prm.pressure_solver.rel_tolerance = 1e-10;
+    prm.momentum_solver.rel_tolerance = 1e-10;
+    BoundaryConditions bcs(m);
+    bcs.set("inlet", PatchBc::uniform_inlet(Vec3(U, 0, 0)));
+    bcs.set("bottom", PatchBc::symmetry());
+    bcs.set("top", PatchBc::symmetry());
+    FluidSolver s(m, prm, bcs);
+    s.set_porous_jump(m.find_zone("filter")->faces, {K, t, kC2});
+    for (int n = 0; n < 20; ++n) s.step(1.0);
+    double worst_p = 0.0;
+    for (Index c = 0; c < m.n_cells(); ++c) {
+      const double pe = m.cell_centroid(c).x() < 0.5 ? J : 0.0;
+      worst_p = std::max(worst_p, std::abs(s.pressure()[c] - pe) / J);
+    }
+    const double dp = s.pressure_drop("inlet", "outlet");
+    std::printf("transient %s: dp %.6g (exact %.6g), max|p - p_exact|/J %.2e\n", algorithm, dp, J,
+                worst_p);
+    EXPECT_NEAR(dp, J, 0.01 * J) << algorithm;
+    EXPECT_LE(worst_p, 1e-3) << algorithm;
+  }
+}
+
 TEST(PorousJump, PoiseuilleChannelDropIsPoiseuillePlusJump) {
   const double L = 6.0, H = 1.0, U = 0.01, mu = 1.0, rho = 1.0, x0 = 3.0;
   const double R = 1e4 * mu / H;  // R H / mu = 1e4
