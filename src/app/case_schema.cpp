@@ -31,6 +31,7 @@ void declare_physics(config::Schema& schema);
 void declare_mesh(config::Schema& schema);
 void declare_fluid(config::Schema& schema);
 void declare_inlet(config::Schema& schema);
+void declare_filter(config::Schema& schema);
 void declare_boundary(config::Schema& schema);
 void declare_particles(config::Schema& schema);
 void declare_injection(config::Schema& schema);
@@ -48,6 +49,7 @@ config::Schema build_case_schema() {
            &schema::declare_mesh,
            &schema::declare_fluid,
            &schema::declare_inlet,
+           &schema::declare_filter,
            &schema::declare_boundary,
            &schema::declare_particles,
            &schema::declare_injection,

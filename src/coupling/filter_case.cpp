@@ -97,6 +97,12 @@ void FilterCaseParams::validate() const {
   coupling.validate();
   injection.validate(2);
   fluid::validate(fluid);
+  if (filter_medium) {
+    fluid::validate(*filter_medium, "filter.medium_");
+    if (fluid.order != 1)
+      fail("the filter medium resistance (porous jump) needs fluid.order = 1, not " +
+           std::to_string(fluid.order));
+  }
   particles.validate();
 }
 
@@ -152,6 +158,10 @@ FilterCaseResult run_filter_case(const FilterCaseParams& params,
   fluid::FluidSolver fluid(mesh, params.fluid, bcs);
   fluid.set_initial_condition([&](const Vec3&) { return Vec3(params.inlet_velocity, 0, 0); },
                               [](const Vec3&) { return 0.0; });
+  if (params.filter_medium) {
+    if (!zone || zone->faces.empty()) throw InputError("filter case: the mesh has no filter zone");
+    fluid.set_porous_jump(zone->faces, *params.filter_medium);
+  }
 
   particles::ParticleSystem parts(params.particles);
   Index filter_plane = kInvalidIndex;

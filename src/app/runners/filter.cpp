@@ -1,6 +1,6 @@
 // case.kind = "filter": the paper's filter-clogging case (src/coupling/filter_case.hpp), the
-// job `make demo` runs. Reads [mesh], [fluid], [inlet], [particles], [injection], [coupling] into
-// coupling::FilterCaseParams, runs it with a progress bar, writes VTK at every
+// job `make demo` runs. Reads [mesh], [fluid], [inlet], [filter], [particles], [injection],
+// [coupling] into coupling::FilterCaseParams, runs it with a progress bar, writes VTK at every
 // `output.every_steps` steps and at the figure times, the figure data at the figure times,
 // and draws the figures at the end (render/run_figures.hpp).
 #include <algorithm>
@@ -71,6 +71,33 @@ void read_inlet(const config::ResolvedConfig& cfg, coupling::FilterCaseParams& p
                                    "fluid.inlet_velocity <= {} m/s",
                                    q_start, p.pump_curve->max_flow_rate(),
                                    p.pump_curve->max_flow_rate() / p.height));
+}
+
+// [filter]: medium_permeability and medium_thickness together switch on the medium's porous
+// jump; medium_inertial_resistance only with them. Order 1 only (fluid/porous_jump.hpp).
+void read_filter_medium(const config::ResolvedConfig& cfg, coupling::FilterCaseParams& p) {
+  const bool k = cfg.has("filter.medium_permeability"), t = cfg.has("filter.medium_thickness");
+  if (!k && !t) {
+    if (cfg.entry("filter.medium_inertial_resistance").origin != config::Origin::default_value)
+      throw cfg.error_at("filter.medium_inertial_resistance",
+                         "is used only with filter.medium_permeability and "
+                         "filter.medium_thickness");
+    return;
+  }
+  if (k != t)
+    throw cfg.error_at(k ? "filter.medium_permeability" : "filter.medium_thickness",
+                       "the filter medium needs both filter.medium_permeability and "
+                       "filter.medium_thickness");
+  if (p.fluid.order != 1)
+    throw cfg.error_at("filter.medium_permeability",
+                       fmt::format("the filter medium (porous jump) supports fluid.order = 1 "
+                                   "only, not {}",
+                                   p.fluid.order));
+  fluid::PorousJumpParams m;
+  m.permeability = cfg.get_real("filter.medium_permeability");
+  m.thickness = cfg.get_real("filter.medium_thickness");
+  m.inertial_resistance = cfg.get_real("filter.medium_inertial_resistance");
+  p.filter_medium = m;
 }
 
 coupling::FilterCaseParams read_filter_params(const config::ResolvedConfig& cfg,
@@ -144,6 +171,8 @@ coupling::FilterCaseParams read_filter_params(const config::ResolvedConfig& cfg,
   }
   p.injection.seed = static_cast<std::uint64_t>(cfg.get_int("injection.seed"));
   if (cfg.has("injection.stop_time")) p.injection.stop_time = cfg.get_real("injection.stop_time");
+
+  read_filter_medium(cfg, p);
 
   p.dt = run.time.dt;
   p.steps = step_count(run.time);

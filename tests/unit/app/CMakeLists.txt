@@ -13,3 +13,8 @@ frazil_add_test(NAME test_app_fluid_runners LABEL unit
   LIBS frazil_app_lib)
 add_dependencies(test_app_fluid_runners frazil)
 target_compile_definitions(test_app_fluid_runners PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
+frazil_add_test(NAME test_app_filter_medium LABEL unit
+  SOURCES test_filter_medium.cpp
+  LIBS frazil_app_lib)
+add_dependencies(test_app_filter_medium frazil)
+target_compile_definitions(test_app_filter_medium PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
