@@ -40,6 +40,7 @@ void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
     sys.rhs_relax[i].assign(n, 0.0);
   }
   sys.time_coeff.assign(n, 0.0);
+  sys.porous_sink.assign(n, 0.0);
   sys.time = in.time;
   sys.alpha = in.alpha_u;
 
@@ -237,8 +238,9 @@ void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
     }
     const Real mu_sink = mixture_sink ? st.viscosity[c] : prm.viscosity;
     const Real speed = st.u.at(c).norm();
-    a[c] +=
-        V * (mu_sink * st.inv_permeability[c] + st.forchheimer[c] * speed + st.source_implicit[c]);
+    const Real porous = V * (mu_sink * st.inv_permeability[c] + st.forchheimer[c] * speed);
+    sys.porous_sink[c] = porous;
+    a[c] += porous + V * st.source_implicit[c];
     for (int i = 0; i < dim; ++i) sys.rhs_rest[i][c] += V * st.source_explicit[i][c];
   }
   const Real alpha = in.alpha_u;
@@ -254,6 +256,7 @@ void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
   }
   for (Index c = 0; c < nc; ++c) {
     sys.a_tilde[c] = a[c] / alpha;
+    sys.porous_sink[c] /= alpha;
     vals[diag[c]] = sys.a_tilde[c];
     for (int i = 0; i < dim; ++i) {
       sys.diag_extra[i][c] /= alpha;

@@ -56,6 +56,9 @@ struct MomentumSystem {
   std::vector<Real> neighbour_sum;              // sum_nb |a_nb| per cell (SIMPLEC)
   TimeDiscretisation time;
   Real alpha = 1.0;
+  // The porous part of a~ per cell, V (mu/K + beta |U|) / alpha (FluidSolver::set_porous_sink;
+  // not the implicit source S_p): the Rhie–Chow predictor weights its interpolation by it.
+  std::vector<Real> porous_sink;
   // SIMPLEC (Van Doormaal & Raithby 1984, FluidParams::algorithm = "simplec"): the pressure
   // correction uses the consistent coefficient V / (a~ - sum_nb |a_nb|) instead of V / a~.
   bool consistent = false;

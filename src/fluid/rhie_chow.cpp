@@ -25,13 +25,30 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
                     mesh.cell_volume(c) / ad * st.grad_p[c][i];
     }
   }
-  // Defect of a stored level: F_f - rho u_f . S_f.
+  // Owner weight of the velocity interpolation across a porous-sink jump (method.md §2.3;
+  // docs/validation/coupling.md §7.1): w a'_P / (w a'_P + (1 - w) a'_N), a'_c = b_f + s_c with
+  // s_c the porous part of a~ and b_f the interpolated rest of a~. It interpolates a' u* rather
+  // than u*, so the clear side of a face next to a nearly shut cell no longer pushes half its
+  // velocity into it (a flux only an O(s/a~) pressure jump could cancel). The geometric weight
+  // where the porous sink is the same on both sides (and wherever there is none).
+  const bool porous = sys.porous_sink.size() == static_cast<std::size_t>(nc);
+  auto sink_weight = [&](Index f) {
+    const Real w = g.weight[f];
+    if (!porous) return w;
+    const Index P = mesh.owner(f), N = mesh.neighbour(f);
+    const Real sP = sys.porous_sink[P], sN = sys.porous_sink[N];
+    if (sP == sN) return w;
+    const Real b_f = w * (sys.a_tilde[P] - sP) + (1.0 - w) * (sys.a_tilde[N] - sN);
+    const Real aP = b_f + sP, aN = b_f + sN;
+    return w * aP / (w * aP + (1.0 - w) * aN);
+  };
+  // Defect of a stored level: F_f - rho u_f . S_f (u_f with the same weight as u*_f).
   auto defect = [&](Index f, const std::vector<Real>& flux, const VectorField& u) {
     const Vec3& s = mesh.face_area_vector(f);
     const Index P = mesh.owner(f);
     Vec3 uf = u.at(P);
     if (f < ni) {
-      const Real w = g.weight[f];
+      const Real w = sink_weight(f);
       uf = w * uf + (1.0 - w) * u.at(mesh.neighbour(f));
     }
     return flux[f] - rho * uf.dot(s);
@@ -51,7 +68,8 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
     const Index P = mesh.owner(f), N = mesh.neighbour(f);
     const Real w = g.weight[f];
     const Vec3& s = mesh.face_area_vector(f);
-    const Vec3 uf = w * ustar[P] + (1.0 - w) * ustar[N];
+    const Real ws = sink_weight(f);
+    const Vec3 uf = ws * ustar[P] + (1.0 - ws) * ustar[N];
     const Real a_f = w * sys.a_tilde[P] + (1.0 - w) * sys.a_tilde[N];
     const Real v_f = w * mesh.cell_volume(P) + (1.0 - w) * mesh.cell_volume(N);
     const Real tc_f = w * sys.time_coeff[P] + (1.0 - w) * sys.time_coeff[N];

@@ -119,15 +119,12 @@ LayeredBlock layered_block(Index nx) {
   return out;
 }
 
-// Known failure (2026-12-17): with the geometric interpolation of the Rhie–Chow predictor this
-// case diverges (NaN after ~2900 steady iterations, 19 s): across the sink jump the clear side's
-// velocity pushes a flux into the shut cells that only pressure jumps of order (sink / a~) can
-// cancel, and those jumps enter the clear cells' least-squares pressure gradients. Weighting the
-// interpolation by the sink part of a~ (interp(a~ u*) / interp(a~) across the jump) makes it
-// pass (dp -2.5 % on 100 x 10, -0.9 % on 200 x 10, pressure within 0.3 % of the Darcy line in
-// both layers), but it destabilised the heavily clogged pump-curve filter case, so it is not in
-// rhie_chow.cpp yet: docs/validation/coupling.md §7.1.
-TEST(PorousBlock, DISABLED_LayeredBlockPressureFollowsDarcyInBothLayers) {
+// With the geometric interpolation of the Rhie–Chow predictor this case diverged (NaN after
+// ~2900 steady iterations): across the sink jump the clear side's velocity pushed a flux into the
+// shut cells that only pressure jumps of order (sink / a~) could cancel, and those jumps entered
+// the clear cells' least-squares pressure gradients. The predictor now weights its interpolation
+// by the porous part of a~ (rhie_chow.hpp; docs/validation/coupling.md §7.1).
+TEST(PorousBlock, LayeredBlockPressureFollowsDarcyInBothLayers) {
   const LayeredBlock coarse = layered_block(100);
   const LayeredBlock fine = layered_block(200);
   EXPECT_TRUE(coarse.converged);
