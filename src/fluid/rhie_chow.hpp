@@ -22,13 +22,6 @@
 // O(h^2) for smooth p and O(1) on a checkerboard. Boundary faces: fixed flux rho u_b . S on
 // velocity (Dirichlet) faces, 0 on walls/symmetry, the same interpolation with the owner values
 // (zero gradient) on pressure faces.
-//
-// Porous jumps: u*_f and the stored levels' u_f take the owner weight
-// w a'_P / (w a'_P + (1 - w) a'_N), a'_c = b_f + s_c (s_c the porous part of a~,
-// MomentumSystem::porous_sink; b_f the interpolated rest of a~), i.e. interp(a' u*)/interp(a')
-// across a jump of the porous sink and the geometric weight w wherever it is the same on both
-// sides. The implicit source S_p (the particle drag coefficient) is left out: weighting by it
-// destabilised the coupled filter case (docs/validation/coupling.md §7.1).
 
 #include <vector>
 
@@ -45,6 +38,13 @@ struct FaceFluxPrediction {
   std::vector<Real> d_face;   // D_f (T_f part of the non-orthogonal correction)
 };
 
+// Jumps of the cell porous sink (not the porous-jump face zone): u*_f and the stored levels'
+// u_f take the owner weight w a'_P / (w a'_P + (1 - w) a'_N), a'_c = b_f + s_c (s_c the porous
+// part of a~, MomentumSystem::porous_sink; b_f the interpolated rest of a~), i.e.
+// interp(a' u*)/interp(a') across a jump of the porous sink and the geometric weight w wherever
+// it is the same on both sides. The implicit source S_p (the particle drag coefficient) is left
+// out: weighting by it destabilised the coupled filter case (docs/validation/coupling.md §7.1).
+//
 // h_rest_by_a: H'/a~ per cell (without the old-time and relaxation parts), as compute_hbya gives.
 void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& geom, Real density,
                          const MomentumSystem& sys, const FluidState& state,
