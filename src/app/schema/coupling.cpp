@@ -24,8 +24,10 @@ void declare_coupling(config::Schema& schema) {
           "Fluid velocity at the particles (method.md §4.3). taylor: first-order Taylor "
           "expansion from the host cell with its least-squares gradient (exact for linear "
           "fields, error O(h^2)); mls: MLS interpolation of degree 2 over the host cell's "
-          "cell-centre stencil (exact for quadratic fields, error O(h^3), about 2 us per "
-          "particle in 2D, docs/performance/coupling.md); host_cell: the host cell's value.");
+          "cell-centre stencil, anchored on the host value, u_I + u_MLS(x_p) - u_MLS(x_I), so "
+          "that the drag sees every cell's own velocity (exact for quadratic fields, error "
+          "O(h^3), about 2 us per particle in 2D, docs/performance/coupling.md); host_cell: "
+          "the host cell's value.");
 }
 
 }  // namespace frazil::app::schema
