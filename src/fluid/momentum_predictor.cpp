@@ -247,7 +247,13 @@ void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
   sys.a_tilde.resize(n);
   const auto& diag = sys.matrix.diagonal_positions();
   sys.consistent = prm.algorithm == "simplec";
-  sys.hermite_face_velocity = prm.order == 1;
+  // Not with a porous sink: u has kinks at its interfaces, where the quadratic face term is not
+  // valid and the cell gradients next to them are distorted (the layered porous block diverged
+  // and the paper-mode filter case blew up at t = 1.32 s with it; switching it off only on the
+  // faces across a sink jump left the Darcy block stalled).
+  const bool any_sink =
+      std::any_of(sys.porous_sink.begin(), sys.porous_sink.end(), [](Real s) { return s != 0.0; });
+  sys.hermite_face_velocity = prm.order == 1 && !any_sink;
   sys.neighbour_sum.assign(n, 0.0);
   const auto off = sys.matrix.row_offsets();
   for (Index c = 0; c < nc; ++c) {

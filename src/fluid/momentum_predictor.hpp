@@ -64,7 +64,8 @@ struct MomentumSystem {
   bool consistent = false;
   // Order 1 (FluidParams::order == 1): the Rhie–Chow face velocity gets the quadratic (Hermite)
   // term -1/2 w (1 - w) (grad u_N - grad u_P) . d (rhie_chow.hpp). Off for the MLS orders, whose
-  // second-order cell gradients would cap degree 3.
+  // second-order cell gradients would cap degree 3, and off wherever a porous sink is set (its
+  // interfaces are kinks of u, momentum_predictor.cpp).
   bool hermite_face_velocity = false;
   // Component diagonal a~_i = a_tilde + diag_extra[i].
   Real diag(int i, Index c) const { return a_tilde[c] + diag_extra[i][c]; }

@@ -43,7 +43,8 @@
 // O(h^3) only with exact gradients; the least-squares gradients are second order, so it leaves
 // an O(h^3) face error. That is a gain at order 1 (O(h^2) linear error) but caps the MLS degree
 // 3 path (Kovasznay MLS, velocity order 3.0 instead of >= 3.7), hence
-// MomentumSystem::hermite_face_velocity is set only when FluidParams::order == 1.
+// MomentumSystem::hermite_face_velocity is set only when FluidParams::order == 1, and not in a
+// run with a porous sink, whose interfaces are kinks of u (momentum_predictor.cpp).
 
 #include <vector>
 
