@@ -65,4 +65,24 @@ inline CliResult run_executable(const std::vector<std::string>& args) {
   return result;
 }
 
+// `frazil run` arguments for the filter case shrunk to 2 cm x 1 cm, 20 x 10 cells, `steps` steps
+// of 1 ms, plus `--set` for each of `extra`.
+inline std::vector<std::string> tiny_filter_run(const std::filesystem::path& out, int steps,
+                                                std::vector<std::string> extra) {
+  const std::string kase = std::string(FRAZIL_SOURCE_DIR) + "/cases/filter2d/case.toml";
+  std::vector<std::string> args{"run",   kase,
+                                "--out", out.string(),
+                                "--set", "mesh.length=0.02",
+                                "--set", "mesh.height=0.01",
+                                "--set", "mesh.filter_x=0.01",
+                                "--set", "mesh.nx=20",
+                                "--set", "mesh.ny=10",
+                                "--set", "time.steps=" + std::to_string(steps)};
+  for (auto& e : extra) {
+    args.push_back("--set");
+    args.push_back(std::move(e));
+  }
+  return args;
+}
+
 }  // namespace frazil::app::testing

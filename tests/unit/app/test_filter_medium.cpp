@@ -21,28 +21,15 @@ namespace fs = std::filesystem;
 using testing::run_in_process;
 using testing::slurp;
 
-const std::string kCase = std::string(FRAZIL_SOURCE_DIR) + "/cases/filter2d/case.toml";
 constexpr double kMu = 1e-3, kU = 0.1, kK = 1e-11, kT = 1e-3;
 
+// The tiny filter case in jet fuel at U = 0.1 m/s with 1 ppm of particles (a clean run).
 std::vector<std::string> clean_run(const fs::path& out, int steps, std::vector<std::string> extra) {
-  std::vector<std::string> args{"run",   kCase,
-                                "--out", out.string(),
-                                "--set", "mesh.length=0.02",
-                                "--set", "mesh.height=0.01",
-                                "--set", "mesh.filter_x=0.01",
-                                "--set", "mesh.nx=20",
-                                "--set", "mesh.ny=10",
-                                "--set", "fluid.viscosity=1e-3",
-                                "--set", "fluid.inlet_velocity=0.1",
-                                "--set", "injection.concentration_ppm=1",
-                                "--set", "output.vtk=false",
-                                "--set", "output.figures=false",
-                                "--set", "time.steps=" + std::to_string(steps)};
-  for (auto& e : extra) {
-    args.push_back("--set");
-    args.push_back(std::move(e));
-  }
-  return args;
+  std::vector<std::string> sets{"fluid.viscosity=1e-3", "fluid.inlet_velocity=0.1",
+                                "injection.concentration_ppm=1", "output.vtk=false",
+                                "output.figures=false"};
+  for (auto& e : extra) sets.push_back(std::move(e));
+  return testing::tiny_filter_run(out, steps, std::move(sets));
 }
 
 // Last value of column `name` of series.csv.

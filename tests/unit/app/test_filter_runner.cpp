@@ -20,23 +20,8 @@ namespace fs = std::filesystem;
 using testing::run_in_process;
 using testing::slurp;
 
-const std::string kCase = std::string(FRAZIL_SOURCE_DIR) + "/cases/filter2d/case.toml";
-
-// 2 cm x 1 cm, 20 x 10 cells, `steps` steps of 1 ms.
 std::vector<std::string> tiny_run(const fs::path& out, int steps, std::vector<std::string> extra) {
-  std::vector<std::string> args{"run",   kCase,
-                                "--out", out.string(),
-                                "--set", "mesh.length=0.02",
-                                "--set", "mesh.height=0.01",
-                                "--set", "mesh.filter_x=0.01",
-                                "--set", "mesh.nx=20",
-                                "--set", "mesh.ny=10",
-                                "--set", "time.steps=" + std::to_string(steps)};
-  for (auto& e : extra) {
-    args.push_back("--set");
-    args.push_back(std::move(e));
-  }
-  return args;
+  return testing::tiny_filter_run(out, steps, std::move(extra));
 }
 
 std::vector<double> pvd_times(const fs::path& pvd) {
