@@ -14,6 +14,7 @@
 #include <cstdio>
 
 #include "fluid/fluid_solver.hpp"
+#include "porous_channel.hpp"
 
 namespace frazil::fluid {
 namespace {
@@ -21,16 +22,7 @@ namespace {
 double porous_dp(double beta) {
   const double L = 1.0, U = 0.01, mu = 1e-3, rho = 1000.0, K = 1e-4;
   const mesh::Mesh m = mesh::make_channel_2d({L, 0.1, 50, 2, 1.0, false, std::nullopt});
-  FluidParams prm;
-  prm.density = rho;
-  prm.viscosity = mu;
-  prm.outer_tolerance = 1e-10;
-  prm.pressure_solver.rel_tolerance = 1e-8;
-  BoundaryConditions bcs(m);
-  bcs.set("inlet", PatchBc::uniform_inlet(Vec3(U, 0, 0)));
-  bcs.set("bottom", PatchBc::symmetry());
-  bcs.set("top", PatchBc::symmetry());
-  FluidSolver s(m, prm, bcs);
+  FluidSolver s(m, tight_params(rho, mu, 1e-10, 1e-8), plug_flow_bcs(m, U));
   std::vector<double> inv_k(static_cast<std::size_t>(m.n_cells()), 0.0), b(inv_k);
   for (Index c = 0; c < m.n_cells(); ++c) {
     const double x = m.cell_centroid(c).x();
@@ -70,17 +62,7 @@ LayeredBlock layered_block(Index nx) {
   const double L = 1.0, H = 0.1, U = 0.01, mu = 1.0, rho = 100.0;
   const double x0 = 0.4, lb = 0.2, k_open = 1e-6, k_shut = 1e-12;
   const mesh::Mesh m = mesh::make_channel_2d({L, H, nx, 10, 1.0, false, std::nullopt});
-  FluidParams prm;
-  prm.density = rho;
-  prm.viscosity = mu;
-  prm.outer_tolerance = 1e-9;
-  prm.pressure_solver.rel_tolerance = 1e-10;
-  prm.momentum_solver.rel_tolerance = 1e-10;
-  BoundaryConditions bcs(m);
-  bcs.set("inlet", PatchBc::uniform_inlet(Vec3(U, 0, 0)));
-  bcs.set("bottom", PatchBc::symmetry());
-  bcs.set("top", PatchBc::symmetry());
-  FluidSolver s(m, prm, bcs);
+  FluidSolver s(m, tight_params(rho, mu, 1e-9, 1e-10), plug_flow_bcs(m, U));
   std::vector<double> inv_k(static_cast<std::size_t>(m.n_cells()), 0.0), beta(inv_k);
   auto in_block = [&](const Vec3& x) { return x.x() > x0 && x.x() < x0 + lb; };
   for (Index c = 0; c < m.n_cells(); ++c) {

@@ -30,6 +30,7 @@
 
 #include "core/error.hpp"
 #include "fluid/fluid_solver.hpp"
+#include "porous_channel.hpp"
 
 namespace frazil::fluid {
 namespace {
@@ -44,17 +45,7 @@ PlugResult plug_flow(bool triangles, double c2) {
   const double L = 1.0, H = 0.2, U = 0.01, mu = 1e-3, rho = 1000.0;
   const double K = 1e-8, t = 1e-3;
   const mesh::Mesh m = mesh::make_channel_2d({L, H, 40, 8, 1.0, triangles, 0.5});
-  FluidParams prm;
-  prm.density = rho;
-  prm.viscosity = mu;
-  prm.outer_tolerance = 1e-10;
-  prm.pressure_solver.rel_tolerance = 1e-10;
-  prm.momentum_solver.rel_tolerance = 1e-10;
-  BoundaryConditions bcs(m);
-  bcs.set("inlet", PatchBc::uniform_inlet(Vec3(U, 0, 0)));
-  bcs.set("bottom", PatchBc::symmetry());
-  bcs.set("top", PatchBc::symmetry());
-  FluidSolver s(m, prm, bcs);
+  FluidSolver s(m, tight_params(rho, mu, 1e-10, 1e-10), plug_flow_bcs(m, U));
   s.set_porous_jump(m.find_zone("filter")->faces, {K, t, c2});
   const StepReport r = s.solve_steady();
   const double J = mu * t / K * U + 0.5 * c2 * rho * t * U * U;
@@ -116,21 +107,12 @@ TEST(PorousJump, TransientPisoAndSimpleReachTheJump) {
   const double J = mu * t / K * U + 0.5 * kC2 * rho * t * U * U;
   for (const char* algorithm : {"piso", "simple"}) {
     const mesh::Mesh m = mesh::make_channel_2d({1.0, 0.2, 40, 8, 1.0, true, 0.5});
-    FluidParams prm;
-    prm.density = rho;
-    prm.viscosity = mu;
+    FluidParams prm = tight_params(rho, mu, 1e-9, 1e-10);
     prm.algorithm = algorithm;
     prm.piso_correctors = 3;
     prm.relax_velocity = 0.9;
     prm.max_outer_iterations = 50;
-    prm.outer_tolerance = 1e-9;
-    prm.pressure_solver.rel_tolerance = 1e-10;
-    prm.momentum_solver.rel_tolerance = 1e-10;
-    BoundaryConditions bcs(m);
-    bcs.set("inlet", PatchBc::uniform_inlet(Vec3(U, 0, 0)));
-    bcs.set("bottom", PatchBc::symmetry());
-    bcs.set("top", PatchBc::symmetry());
-    FluidSolver s(m, prm, bcs);
+    FluidSolver s(m, prm, plug_flow_bcs(m, U));
     s.set_porous_jump(m.find_zone("filter")->faces, {K, t, kC2});
     for (int n = 0; n < 20; ++n) s.step(1.0);
     double worst_p = 0.0;
@@ -151,14 +133,9 @@ TEST(PorousJump, PoiseuilleChannelDropIsPoiseuillePlusJump) {
   const double R = 1e4 * mu / H;  // R H / mu = 1e4
   const double t = 1e-2, K = mu * t / R;
   const mesh::Mesh m = mesh::make_channel_2d({L, H, 60, 12, 1.0, false, x0});
-  FluidParams prm;
-  prm.density = rho;
-  prm.viscosity = mu;
-  prm.outer_tolerance = 1e-10;
+  FluidParams prm = tight_params(rho, mu, 1e-10, 1e-10);
   prm.relax_velocity = 0.8;
   prm.relax_pressure = 0.3;
-  prm.pressure_solver.rel_tolerance = 1e-10;
-  prm.momentum_solver.rel_tolerance = 1e-10;
   BoundaryConditions bcs(m);
   bcs.set("inlet", parabolic_inlet(m, "inlet", U));
   FluidSolver s(m, prm, bcs);
