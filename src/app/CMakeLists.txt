@@ -31,6 +31,7 @@ add_library(frazil_app_lib
 )
 target_link_libraries(frazil_app_lib PUBLIC frazil_case_schema frazil_core CLI11::CLI11
                                       PRIVATE frazil_options)
+add_dependencies(frazil_app_lib frazil_version)  # cli.cpp and run_command.cpp print the hash
 # Every module library that exists in this build (runners use them). OFF builds the app from
 # core alone, e.g. to work on the command line while a module does not compile.
 option(FRAZIL_APP_LINK_MODULES "Link frazil_app_lib with every module library present" ON)

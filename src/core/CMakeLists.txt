@@ -19,6 +19,7 @@ add_library(frazil_core
   series_writer.cpp
 )
 target_include_directories(frazil_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(frazil_core frazil_version)  # generated/frazil/version.hpp
 target_link_libraries(frazil_core
   PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog OpenMP::OpenMP_CXX
   PRIVATE frazil_options)
