@@ -97,7 +97,9 @@ void SnapshotOutput::write_figure_data(const coupling::FilterSnapshot& s) {
     out.contacts.b.push_back({net.point_b[c].x(), net.point_b[c].y()});
     out.contacts.force.push_back(net.force[c]);
   }
-  out.force_unit = "N/m";  // 2D: per unit depth
+  // lambda_c is the force between the spheres the particles stand for (method.md §4.2), also in
+  // 2D: N, not per unit depth (only the filter-force monitor is scaled by 3/(4r)).
+  out.force_unit = std::string("N");  // not = "N": GCC 12 -O3 false -Wrestrict (PR 105329)
   render::write_snapshot(results_ / "figures" / "data" / render::snapshot_file_name(s.time), out);
 }
 
