@@ -1,5 +1,8 @@
 #include "fluid/boundary_conditions.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <string>
 
 #include "core/error.hpp"
@@ -148,6 +151,28 @@ BoundaryFaceData evaluate_boundary(const mesh::Mesh& mesh, const BoundaryConditi
     }
   }
   return d;
+}
+
+void require_zero_net_flux_if_closed(const mesh::Mesh& mesh, const BoundaryFaceData& boundary,
+                                     Real t) {
+  const Index ni = mesh.n_internal_faces();
+  Real net = 0.0, gross = 0.0, inflow = 0.0;
+  for (std::size_t fb = 0; fb < boundary.pressure_fixed.size(); ++fb) {
+    if (boundary.pressure_fixed[fb]) return;  // open: the outlet takes the difference
+    if (boundary.velocity_kind[fb] != FaceVelocityBc::dirichlet) continue;
+    const Real q = boundary.velocity[fb].dot(mesh.face_area_vector(ni + static_cast<Index>(fb)));
+    net += q;
+    gross += std::abs(q);
+    inflow += std::max(-q, 0.0);
+  }
+  if (std::abs(net) <= 1e-8 * gross) return;
+  std::ostringstream msg;
+  msg << "fluid boundary conditions: the domain is closed (no pressure outlet or pressure inlet) "
+         "but its boundary velocities carry a net volume flux of "
+      << -net << (mesh.dim() == 2 ? " m^2/s" : " m^3/s") << " into it (inflow " << inflow
+      << ", outflow " << inflow + net << ") at t = " << t
+      << " s; an incompressible flow needs zero: add an outlet or balance the inlets";
+  throw InputError(msg.str());
 }
 
 }  // namespace frazil::fluid

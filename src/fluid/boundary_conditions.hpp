@@ -75,4 +75,11 @@ struct BoundaryFaceData {
 
 BoundaryFaceData evaluate_boundary(const mesh::Mesh& mesh, const BoundaryConditions& bcs, Real t);
 
+// A closed domain (no face with a fixed pressure) admits an incompressible flow only if the
+// Dirichlet velocities carry no net volume flux: sum_b u_b . S_b = 0. Throws InputError, naming
+// the net flux, the inflow and t, when |net| > 1e-8 x the sum of |u_b . S_b| (else the p' system
+// is inconsistent and the solver would lose the difference without a word).
+void require_zero_net_flux_if_closed(const mesh::Mesh& mesh, const BoundaryFaceData& boundary,
+                                     Real t);
+
 }  // namespace frazil::fluid

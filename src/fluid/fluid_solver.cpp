@@ -47,6 +47,7 @@ void FluidSolver::set_boundary_condition(std::string_view patch, PatchBc bc) {
 
 void FluidSolver::refresh_boundary(Real t) {
   state_.boundary = evaluate_boundary(*mesh_, bcs_, t);
+  require_zero_net_flux_if_closed(*mesh_, state_.boundary, t);
 }
 
 void FluidSolver::ensure_operators() {

@@ -86,7 +86,11 @@ class FluidSolver {
   Real flow_rate(std::string_view patch) const;      // volume flux out of the domain [m^3/s]
   Real mean_pressure(std::string_view patch) const;  // area-weighted face pressure [Pa]
   Real pressure_drop(std::string_view from_patch, std::string_view to_patch) const;
-  // Area-weighted mean of p(owner side) - p(neighbour side) at the zone's faces [Pa].
+  // Area-weighted mean over the zone's faces of the pressure jump p(owner side) - p(neighbour
+  // side) that the model puts there [Pa]: the porous jump's J on the faces it covers
+  // (set_porous_jump), 0 elsewhere (an ideal filter is transparent to the fluid). Not the
+  // difference of extrapolated cell pressures: next to a deposit the least-squares gradients
+  // make that a discretisation artefact (hundreds of Pa under a deposit on the ideal filter).
   Real pressure_drop_across_zone(std::string_view zone_name) const;
 
  private:

@@ -1,7 +1,9 @@
 // Monitors of FluidSolver: flow rate through a patch, mean patch pressure, pressure drops
 // between patches and across a face zone (the filter). Face pressures on boundary faces are
 // the Dirichlet value where p is fixed, else the linear extrapolation p_P + grad p_P . (x_f - x_P).
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "fluid/fluid_solver.hpp"
@@ -36,19 +38,23 @@ Real FluidSolver::pressure_drop(std::string_view from_patch, std::string_view to
 }
 
 Real FluidSolver::pressure_drop_across_zone(std::string_view zone_name) const {
-  for (const auto& zone : mesh_->face_zones()) {
-    if (zone.name != zone_name) continue;
-    Real sum = 0.0, area = 0.0;
-    for (const Index f : zone.faces) {
-      const Index P = mesh_->owner(f), N = mesh_->neighbour(f);
-      const Real pl = state_.p[P] + state_.grad_p[P].dot(geom_.r_owner[f]);
-      const Real pr = state_.p[N] + state_.grad_p[N].dot(geom_.r_neighbour[f]);
-      sum += (pl - pr) * mesh_->face_area(f);
-      area += mesh_->face_area(f);
-    }
-    return area > 0.0 ? sum / area : 0.0;
+  const auto& zones = mesh_->face_zones();
+  const auto zone = std::find_if(zones.begin(), zones.end(),
+                                 [&](const mesh::FaceZone& z) { return z.name == zone_name; });
+  if (zone == zones.end()) {
+    throw InputError("fluid monitor: no face zone named '" + std::string(zone_name) + "'");
   }
-  throw InputError("fluid monitor: no face zone named '" + std::string(zone_name) + "'");
+  std::vector<Real> face_jump(static_cast<std::size_t>(mesh_->n_internal_faces()), 0.0);
+  if (porous_jump_) {
+    const auto& faces = porous_jump_->faces();
+    for (std::size_t k = 0; k < faces.size(); ++k) face_jump[faces[k]] = jump_[k];
+  }
+  Real sum = 0.0, area = 0.0;
+  for (const Index f : zone->faces) {
+    sum += face_jump[static_cast<std::size_t>(f)] * mesh_->face_area(f);
+    area += mesh_->face_area(f);
+  }
+  return area > 0.0 ? sum / area : 0.0;
 }
 
 }  // namespace frazil::fluid

@@ -47,6 +47,31 @@ TEST(FluidSolver, InvalidInputsAreInputErrors) {
   EXPECT_THROW(s.step(-1.0), InputError);
 }
 
+// A closed channel (outlet turned into a wall) cannot take a uniform inflow: the p' system has no
+// solution, so the solver must refuse the data instead of losing the difference. Balanced data
+// (the same speed leaving through the outlet, or a tangential lid) is accepted.
+TEST(FluidSolver, ClosedDomainWithNetInflowIsAnInputError) {
+  const mesh::Mesh m = channel();
+  BoundaryConditions bcs(m);
+  bcs.set("inlet", PatchBc::uniform_inlet(Vec3(0.5, 0, 0)));
+  bcs.set("outlet", PatchBc::no_slip_wall());
+  try {
+    FluidSolver s(m, FluidParams{}, bcs);
+    ADD_FAILURE() << "net inflow into a closed domain accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("closed"), std::string::npos) << what;
+    EXPECT_NE(what.find("0.5 m^2/s"), std::string::npos) << what;  // 0.5 m/s over a 1 m inlet
+  }
+  bcs.set("outlet", PatchBc::uniform_inlet(Vec3(0.5, 0, 0)));  // leaves at the same speed
+  EXPECT_NO_THROW(FluidSolver(m, FluidParams{}, bcs));
+  BoundaryConditions lid(m);
+  lid.set("inlet", PatchBc::no_slip_wall());
+  lid.set("outlet", PatchBc::no_slip_wall());
+  lid.set("top", PatchBc::moving_wall(Vec3(1, 0, 0)));
+  EXPECT_NO_THROW(FluidSolver(m, FluidParams{}, lid));
+}
+
 TEST(FluidSolver, SteadySimpleReproducesPlugFlow) {
   const mesh::Mesh m = channel();
   FluidParams p;
