@@ -13,6 +13,7 @@ add_library(frazil_coupling
   coupling_params.cpp
   coupled_step.cpp
   deposit_monitor.cpp
+  stall_monitor.cpp
   filter_case.cpp
 )
 target_link_libraries(frazil_coupling PUBLIC frazil_core frazil_mesh frazil_fluid frazil_mls frazil_particles

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/error.hpp"
 #include "coupling/closures/blended_drag.hpp"
@@ -26,6 +27,17 @@ CoupledSystem::CoupledSystem(const mesh::Mesh& mesh, fluid::FluidSolver& fluid,
       provider_(locator_, interp_, fluid.params().density, fluid.params().viscosity),
       injection_(injection) {
   params_.validate();
+  // The MLS interpolator (interpolation.hpp) reads the cell values as centroid values and
+  // anchors on them; at fluid.order >= 2 they are cell averages (the k-exact averaged basis of
+  // mls_face_reconstruction.hpp), which the anchored form does not support (it would need the
+  // approximant's average over the host cell): refused rather than an O(h^2) bias in silence.
+  if (params_.interpolation == InterpolationKind::mls && fluid.params().order >= 2)
+    throw InputError(
+        "coupling: coupling.interpolation = \"mls\" reads the fluid's cell values as centroid "
+        "values, but with fluid.order = " +
+        std::to_string(fluid.params().order) +
+        " they are cell averages; use fluid.order = 1 with mls, or interpolation \"taylor\" or "
+        "\"host_cell\" with fluid.order >= 2");
   if (particles.config().dim != mesh.dim())
     throw InputError("coupling: particles.dim differs from the mesh dimension");
   const particles::DragLaw want = params_.mode == CouplingMode::consistent

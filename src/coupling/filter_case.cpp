@@ -104,6 +104,16 @@ void FilterCaseParams::validate() const {
            std::to_string(fluid.order));
   }
   particles.validate();
+  stall_limits().validate();
+}
+
+StallLimits FilterCaseParams::stall_limits() const {
+  StallLimits s;
+  s.steps = stall_steps;
+  s.residual_factor = stall_residual_factor;
+  s.max_outer_iterations = fluid.max_outer_iterations;
+  s.outer_tolerance = fluid.outer_tolerance;
+  return s;
 }
 
 namespace {
@@ -183,6 +193,7 @@ FilterCaseResult run_filter_case(const FilterCaseParams& params,
 
   // --- time loop -----------------------------------------------------------------------------
   std::size_t next_snapshot = 0;
+  StallMonitor stall(params.stall_limits());
   std::vector<Index> host;
   auto snapshot = [&](const FilterMonitors& m) {
     if (!cb.on_snapshot) return;
@@ -271,6 +282,12 @@ FilterCaseResult run_filter_case(const FilterCaseParams& params,
       series->end_row();
     }
     if (cb.on_step) cb.on_step(m);
+    try {
+      stall.check(m.step);
+    } catch (const RunError&) {
+      snapshot(m);  // the stalled state, for diagnosis; series.csv already has this step
+      throw;
+    }
     const bool last = n + 1 == params.steps;
     while (next_snapshot < params.snapshot_times.size() &&
            params.snapshot_times[next_snapshot] < m.time - 0.5 * params.dt)

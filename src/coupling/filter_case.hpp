@@ -22,6 +22,7 @@
 #include "coupling/coupling_params.hpp"
 #include "coupling/deposit_monitor.hpp"
 #include "coupling/injection.hpp"
+#include "coupling/stall_monitor.hpp"
 #include "fluid/fluid_params.hpp"
 #include "fluid/porous_jump.hpp"
 #include "fluid/pump_curve_inlet.hpp"
@@ -56,6 +57,12 @@ struct FilterCaseParams {
   long steps = 3000;
   std::vector<Real> snapshot_times{0.5, 1.0, 2.0, 3.0};
   bool write_series = true;
+  // --- stop on a stalled run (stall_monitor.hpp) ---------------------------------------------
+  // stall_steps consecutive steps with SIMPLE at its outer-iteration cap and a residual above
+  // stall_residual_factor x fluid.outer_tolerance, or with the contact solver at its cap, stop
+  // the run with RunError (series.csv kept up to that step; 0: never).
+  int stall_steps = 50;
+  Real stall_residual_factor = 10;
 
   static fluid::FluidParams default_fluid();
   static InjectionParams default_injection();
@@ -64,6 +71,7 @@ struct FilterCaseParams {
   void use_paper_mode();
   void use_consistent_mode();
   void validate() const;  // InputError naming the field
+  StallLimits stall_limits() const;
 };
 
 // Columns of series.csv, in order.

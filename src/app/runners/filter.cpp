@@ -113,6 +113,11 @@ coupling::FilterCaseParams read_filter_params(const config::ResolvedConfig& cfg,
   p.ny = static_cast<Index>(cfg.get_int("mesh.ny"));
 
   if (cfg.get_string("coupling.mode") == "paper") p.use_paper_mode();
+  // After the mode, which sets its own default (auto: mapped in consistent, area in paper mode).
+  const std::string alpha = cfg.get_string("coupling.closure_solid_fraction");
+  if (alpha != "auto") p.coupling.map_2d_to_3d = alpha == "mapped";
+  p.stall_steps = static_cast<int>(cfg.get_int("coupling.stall_steps"));
+  p.stall_residual_factor = cfg.get_real("coupling.stall_residual_factor");
   p.inlet_velocity = cfg.get_real("fluid.inlet_velocity");
   read_inlet(cfg, p);
   p.fluid.density = cfg.get_real("fluid.density");
@@ -212,9 +217,12 @@ void run_filter(RunContext& context) {
   params.snapshot_times = snapshot_times(run, params.steps);
   params.validate();
 
-  spdlog::info("coupling: {} mode, fluid velocity at the particles by {} interpolation",
-               coupling::coupling_mode_name(params.coupling.mode),
-               coupling::interpolation_name(params.coupling.interpolation));
+  spdlog::info(
+      "coupling: {} mode, fluid velocity at the particles by {} interpolation, closures on the "
+      "{} solid fraction",
+      coupling::coupling_mode_name(params.coupling.mode),
+      coupling::interpolation_name(params.coupling.interpolation),
+      params.coupling.map_2d_to_3d ? "mapped" : "2D area");
 
   SnapshotOutput output(context.results);
   ProgressBar progress;

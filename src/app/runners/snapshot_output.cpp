@@ -99,7 +99,7 @@ void SnapshotOutput::write_figure_data(const coupling::FilterSnapshot& s) {
   }
   // lambda_c is the force between the spheres the particles stand for (method.md §4.2), also in
   // 2D: N, not per unit depth (only the filter-force monitor is scaled by 3/(4r)).
-  out.force_unit = std::string("N");  // not = "N": GCC 12 -O3 false -Wrestrict (PR 105329)
+  out.force_unit = std::string("N");  // = "N" trips a GCC 12 -O3 false -Wrestrict
   render::write_snapshot(results_ / "figures" / "data" / render::snapshot_file_name(s.time), out);
 }
 

@@ -28,6 +28,28 @@ void declare_coupling(config::Schema& schema) {
           "that the drag sees every cell's own velocity (exact for quadratic fields, error "
           "O(h^3), about 2 us per particle in 2D, docs/performance/coupling.md); host_cell: "
           "the host cell's value.");
+  s.enumeration("closure_solid_fraction", {"auto", "area", "mapped"})
+      .default_value("auto")
+      .doc(
+          "Solid fraction the 2D closures see (method.md §4.2). area: the 2D area fraction "
+          "alpha_2D itself; mapped: alpha_3D = 0.8574 alpha_2D^1.5 (the packing of the 2D disks "
+          "read as spheres); auto: mapped in consistent mode, area in paper mode (the paper used "
+          "alpha_2D). Not used in 3D.");
+  s.integer("stall_steps")
+      .min(0)
+      .default_value(50)
+      .doc(
+          "Stop the run (exit code 1, results kept up to that step) after this many consecutive "
+          "stalled steps: SIMPLE ended at fluid.max_outer_iterations with a normalised residual "
+          "above stall_residual_factor x fluid.outer_tolerance, or the contact solver ended at "
+          "its iteration cap unconverged. 0: never stop. The default lets the consistent demo's "
+          "slow late steps (758 consecutive steps at the cap, residuals < 2 x tolerance) run.");
+  s.real("stall_residual_factor", "-")
+      .min(1.0)
+      .default_value(10.0)
+      .doc(
+          "A SIMPLE step at its outer-iteration cap counts as stalled only when its largest "
+          "normalised residual exceeds this factor times fluid.outer_tolerance (>= 1).");
 }
 
 }  // namespace frazil::app::schema

@@ -3,7 +3,9 @@
 // the real call counts in the phase table, the [inlet] pump-curve keys (the flow rate that
 // series.csv reports is the inlet's actual flow) and their errors naming the key; the
 // coupling.interpolation key reaches the coupling parameters, a bad value names the key and
-// the allowed values; the [injection] log-normal radius keys reach the injector.
+// the allowed values; the [injection] log-normal radius keys reach the injector; a stalled run
+// stops with the coupling.stall_* message and keeps its series; coupling.closure_solid_fraction
+// reaches the coupling; MLS interpolation of order-2 cell averages is refused.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -215,6 +217,82 @@ TEST_F(FilterRunner, LogNormalRadiusKeysReachTheInjector) {
   EXPECT_EQ(r.exit_code, 2);
   for (const char* part : {"injection.radius_distribution", "uniform", "log_normal"})
     EXPECT_NE(r.err.find(part), std::string::npos) << part << " not in: " << r.err;
+}
+
+TEST_F(FilterRunner, StalledRunStopsNamingTheQuantityAndKeepsTheSeries) {
+  // One outer iteration per step and a tolerance no step can meet: every step ends SIMPLE at
+  // its cap with residuals far above 10 x 1e-12, so the third stalled step stops the run.
+  const std::vector<std::string> forced{"fluid.max_outer_iterations=1",
+                                        "fluid.outer_tolerance=1e-12", "output.vtk=false",
+                                        "output.figures=false"};
+  auto extra = forced;
+  extra.push_back("coupling.stall_steps=3");
+  auto r = run_in_process(tiny_run(out_, 10, extra), default_runners());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  for (const char* part : {"stalled run stopped at t = 0.003 s", "fluid.max_outer_iterations = 1",
+                           "coupling.stall_residual_factor = 10", "coupling.stall_steps = 3",
+                           "3 consecutive steps since t = 0.001 s"})
+    EXPECT_NE(r.err.find(part), std::string::npos) << part << " not in: " << r.err;
+  // series.csv keeps the steps up to the stop, the log says why.
+  const auto t = column(out_ / "series.csv", "time");
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_NEAR(t.back(), 0.003, 1e-12);
+  EXPECT_NE(slurp(out_ / "log.txt").find("stalled run stopped"), std::string::npos);
+  // stall_steps = 0 switches the stop off: the same run goes its 10 steps.
+  fs::remove_all(out_);
+  extra = forced;
+  extra.push_back("coupling.stall_steps=0");
+  r = run_in_process(tiny_run(out_, 10, extra), default_runners());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(column(out_ / "series.csv", "time").size(), 10u);
+}
+
+TEST_F(FilterRunner, ClosureSolidFractionKeyReachesTheCoupling) {
+  // auto: mapped in consistent mode, the 2D area fraction in paper mode; area / mapped win over
+  // the mode (the runner logs the value it put into CouplingParams::map_2d_to_3d).
+  struct Case {
+    std::string mode, key, expected;
+  };
+  for (const Case& c : {Case{"consistent", "", "mapped"}, Case{"paper", "", "2D area"},
+                        Case{"paper", "mapped", "mapped"}, Case{"consistent", "area", "2D area"}}) {
+    fs::remove_all(out_);
+    std::vector<std::string> extra{"output.vtk=false", "output.figures=false",
+                                   "coupling.mode=\"" + c.mode + "\""};
+    if (!c.key.empty()) extra.push_back("coupling.closure_solid_fraction=\"" + c.key + "\"");
+    const auto r = run_in_process(tiny_run(out_, 1, extra), default_runners());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string log = slurp(out_ / "log.txt");
+    const std::string want = "closures on the " + c.expected + " solid fraction";
+    EXPECT_NE(log.find(want), std::string::npos)
+        << c.mode << "/" << c.key << ": " << want << " not in:\n"
+        << log;
+  }
+  const auto r = run_in_process(tiny_run(out_, 1, {"coupling.closure_solid_fraction=\"3d\""}),
+                                default_runners());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("coupling.closure_solid_fraction"), std::string::npos) << r.err;
+}
+
+TEST_F(FilterRunner, MlsInterpolationOfCellAveragesIsRefused) {
+  // fluid.order = 2 stores cell averages; the anchored MLS interpolation reads centroid values.
+  auto r = run_in_process(tiny_run(out_, 1,
+                                   {"fluid.order=2", "coupling.interpolation=\"mls\"",
+                                    "output.vtk=false", "output.figures=false"}),
+                          default_runners());
+  EXPECT_EQ(r.exit_code, 2);
+  for (const char* part : {"coupling.interpolation", "fluid.order = 2", "cell averages"})
+    EXPECT_NE(r.err.find(part), std::string::npos) << part << " not in: " << r.err;
+  // Order 2 with the Taylor interpolation, and mls with order 1, still run.
+  for (const std::vector<std::string>& ok :
+       {std::vector<std::string>{"fluid.order=2", "coupling.interpolation=\"taylor\""},
+        std::vector<std::string>{"fluid.order=1", "coupling.interpolation=\"mls\""}}) {
+    fs::remove_all(out_);
+    auto extra = ok;
+    extra.push_back("output.vtk=false");
+    extra.push_back("output.figures=false");
+    r = run_in_process(tiny_run(out_, 1, extra), default_runners());
+    EXPECT_EQ(r.exit_code, 0) << ok[0] << " " << ok[1] << ": " << r.err;
+  }
 }
 
 }  // namespace

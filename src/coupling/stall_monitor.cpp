@@ -1,0 +1,56 @@
+#include "coupling/stall_monitor.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace frazil::coupling {
+
+void StallLimits::validate() const {
+  auto fail = [](const std::string& m) { throw InputError("coupling: " + m); };
+  if (steps < 0) fail("stall_steps must be >= 0 (0: never stop)");
+  if (!(residual_factor >= 1)) fail("stall_residual_factor must be >= 1");
+  if (max_outer_iterations < 1) fail("the fluid's max_outer_iterations must be >= 1");
+  if (!(outer_tolerance > 0)) fail("the fluid's outer_tolerance must be > 0");
+}
+
+StallMonitor::StallMonitor(const StallLimits& limits) : limits_(limits) {
+  limits_.validate();
+}
+
+void StallMonitor::check(const CoupledStepReport& s) {
+  if (limits_.steps == 0) return;
+  const Real residual = std::max({s.residual_u, s.residual_v, s.residual_w, s.residual_continuity});
+  const Real limit = limits_.residual_factor * limits_.outer_tolerance;
+  const bool fluid_stall =
+      !s.fluid_converged && s.outer_iterations >= limits_.max_outer_iterations && residual > limit;
+  if (fluid_stall) {
+    if (fluid_run_++ == 0) fluid_first_time_ = s.time;
+  } else {
+    fluid_run_ = 0;
+  }
+  if (!s.contacts_converged) {
+    if (contact_run_++ == 0) contact_first_time_ = s.time;
+  } else {
+    contact_run_ = 0;
+  }
+  if (fluid_run_ >= limits_.steps)
+    throw RunError(fmt::format(
+        "stalled run stopped at t = {:.6g} s: SIMPLE ended at its outer-iteration cap "
+        "(fluid.max_outer_iterations = {}) with its largest normalised residual {:.3g} above "
+        "the limit {:.3g} (coupling.stall_residual_factor = {} x fluid.outer_tolerance = {}) in "
+        "{} consecutive steps since t = {:.6g} s (coupling.stall_steps = {}); the fields are "
+        "finite but the solution no longer converges (results kept up to this step)",
+        s.time, limits_.max_outer_iterations, residual, limit, limits_.residual_factor,
+        limits_.outer_tolerance, fluid_run_, fluid_first_time_, limits_.steps));
+  if (contact_run_ >= limits_.steps)
+    throw RunError(fmt::format(
+        "stalled run stopped at t = {:.6g} s: the contact solver ended at its iteration cap "
+        "without converging ({} iterations in this step) in {} consecutive steps since "
+        "t = {:.6g} s (coupling.stall_steps = {}; results kept up to this step)",
+        s.time, s.contact_iterations, contact_run_, contact_first_time_, limits_.steps));
+}
+
+}  // namespace frazil::coupling
