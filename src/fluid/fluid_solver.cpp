@@ -277,12 +277,22 @@ MomentumReport FluidSolver::predict_momentum(const TimeDiscretisation& td, Real 
 void FluidSolver::correct(Real alpha_p, IterationReport& report) {
   const mesh::Mesh& m = *mesh_;
   compute_hbya(m, momentum_, state_.u, h_rest_by_a_, hbya_);
-  predict_face_fluxes(m, geom_, params_.density, momentum_, state_, h_rest_by_a_, prediction_);
-  if (porous_jump_) porous_jump_->apply_to_prediction(geom_, state_.flux, prediction_);
-  if (mls_flux_) {  // order >= 2: Gauss-point fluxes (mls_flux_correction.hpp)
-    mls_flux_->apply(m, geom_, params_.density, h_rest_by_a_, state_.boundary, &bcs_,
+  if (!mls_flux_) {
+    predict_face_fluxes(m, geom_, params_.density, momentum_, state_, h_rest_by_a_, prediction_);
+  } else {
+    // Order >= 2: high-order Rhie–Chow pressure term (method.md §1.11, rhie_chow.hpp), the jump
+    // of the pressure reconstructions, and the Gauss-point quadrature of the velocity
+    // (mls_flux_correction.hpp).
+    const auto* mls_p = dynamic_cast<const MlsFaceIntegralGradient*>(grad_p_op_.get());
+    if (mls_p == nullptr) throw RunError("fluid: order >= 2 needs the MLS pressure gradient");
+    std::vector<Real> jump(static_cast<std::size_t>(m.n_internal_faces()));
+    mls_p->face_jumps(state_.p, state_.boundary.pressure, jump);
+    predict_face_fluxes(m, geom_, params_.density, momentum_, state_, h_rest_by_a_, prediction_,
+                        jump);
+    mls_flux_->apply(m, geom_, params_.density, momentum_, state_.u, state_.boundary, &bcs_,
                      state_.time + momentum_.time.dt, prediction_.flux);
   }
+  if (porous_jump_) porous_jump_->apply_to_prediction(geom_, state_.flux, prediction_);
   const PressureInputs in{m,
                           geom_,
                           pattern_,

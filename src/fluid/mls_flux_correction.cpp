@@ -30,9 +30,9 @@ MlsFluxCorrection::MlsFluxCorrection(const mesh::Mesh& mesh,
            std::vector<unsigned char>(static_cast<std::size_t>(mesh.n_boundary_faces()), 0)) {}
 
 void MlsFluxCorrection::apply(const mesh::Mesh& mesh, const FvGeometry& geom, Real density,
-                              const VectorField& h, const BoundaryFaceData& boundary,
-                              const BoundaryConditions* bcs, Real t,
-                              std::vector<Real>& flux) const {
+                              const MomentumSystem& sys, const VectorField& u,
+                              const BoundaryFaceData& boundary, const BoundaryConditions* bcs,
+                              Real t, std::vector<Real>& flux) const {
   const Index ni = mesh.n_internal_faces();
   const int dim = mesh.dim();
   const auto& qd = rec_.quadrature();
@@ -42,13 +42,17 @@ void MlsFluxCorrection::apply(const mesh::Mesh& mesh, const FvGeometry& geom, Re
     const Vec3& s = mesh.face_area_vector(f);
     Real d = 0.0;
     for (int i = 0; i < dim; ++i) {
-      Real hq = 0.0;
+      Real uq = 0.0;
       for (Index q = qd.offset[f]; q < qd.offset[f + 1]; ++q) {
-        hq += qd.weights[q] * 0.5 * (rec_.value_left(q, h[i]) + rec_.value_right(q, h[i]));
+        uq += qd.weights[q] * 0.5 * (rec_.value_left(q, u[i]) + rec_.value_right(q, u[i]));
       }
-      d += (hq - (w * h[i][P] + (1.0 - w) * h[i][N])) * s[i];
+      d += (uq - (w * u[i][P] + (1.0 - w) * u[i][N])) * s[i];
     }
-    flux[f] += density * d;
+    // kappa_f = (alpha a~_f - beta0 (rho V/dt)_f) / a~_f, interpolated as in rhie_chow.cpp.
+    const Real a_f = w * sys.a_tilde[P] + (1.0 - w) * sys.a_tilde[N];
+    const Real tc_f = w * sys.time_coeff[P] + (1.0 - w) * sys.time_coeff[N];
+    const Real kappa = (sys.alpha * a_f - sys.time.beta0 * tc_f) / a_f;
+    flux[f] += density * kappa * d;
   }
   const std::vector<Vec3> ub = boundary_gauss_velocity(mesh, qd, boundary, bcs, t);
   for (Index f = ni; f < mesh.n_faces(); ++f) {

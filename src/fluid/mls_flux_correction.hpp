@@ -8,18 +8,25 @@
 // order. This correction, added to the predicted fluxes F*_f before the pressure correction,
 // replaces that interpolation by the Gauss-point quadrature of the MLS reconstructions:
 //
-//   internal faces:   dF_f = rho sum_G w_G [ (h_L(x_G) + h_R(x_G))/2 - (w h_P + (1-w) h_N) ] . S_f
-//                     h = H'/a~ (one-sided stencils at the boundary). With the defect form of
-//                     rhie_chow.cpp (memory terms (1 - alpha) delta^(m-1) + c_f beta delta^n),
-//                     a flux added every iteration converges to dF / (alpha - c_f beta0); since
-//                     h ~ (alpha - c beta0) u + D grad p at convergence, the converged flux is
-//                     the Gauss-point quadrature of u, up to the interpolation error of
-//                     D grad p / (alpha - c beta0) (O(h^2 D), below the scheme's error for the
-//                     verified cases);
+//   internal faces:   dF_f = rho kappa_f sum_G w_G [ (u_L(x_G) + u_R(x_G))/2 - (w u_P + (1-w) u_N)
+//   ] . S_f
+//                     u the current cell velocity (one-sided stencils at the boundary),
+//                     kappa_f = (alpha a~_f - beta0 (rho V/dt)_f)/a~_f = a0_f/a~_f as for the
+//                     skewness term of rhie_chow.hpp. With the defect form of rhie_chow.cpp
+//                     (memory terms (1 - alpha) delta^(m-1) + c_f beta delta^n) a flux added
+//                     every iteration converges to dF/kappa_f, so the converged flux is the
+//                     Gauss-point quadrature of u itself, rho sum_G w_G u_G . S, u_G =
+//                     1/2 [u_L(x_G) + u_R(x_G)] as method.md §1.11 writes it, plus the pressure
+//                     term -rho (V_f/a0_f)[...]: free of alpha and dt. (Correcting with H'/a~
+//                     instead, as before, left a dt-dependent flux, since at convergence
+//                     H'/a~ - (V/a~)grad p = (a0/a~) u and a0/a~ varies from cell to cell
+//                     when dt > 0: Kovasznay p = 2, 9 x 12, time-stepped steady state 2.8e-2
+//                     off the steady solution at dt = 1, test_kovasznay_mls.cpp);
 //   Dirichlet faces:  dF_f = rho sum_G w_G u_b(x_G) . S_f - rho u_b(x_f) . S_f  (face mean of the
 //                     prescribed flux instead of its centroid value).
 //
-// The pressure term of rhie_chow.cpp stays the classical one (bracket O(h^2), method.md §1.11).
+// The pressure term of rhie_chow.cpp is the high-order jump form of method.md §1.11 for p >= 2
+// (FluidSolver::correct passes the jumps of the pressure reconstructions, rhie_chow.hpp).
 
 #include <span>
 #include <vector>
@@ -28,6 +35,7 @@
 #include "fluid/fields.hpp"
 #include "fluid/fv_geometry.hpp"
 #include "fluid/mls_face_reconstruction.hpp"
+#include "fluid/momentum_predictor.hpp"
 #include "mesh/mesh.hpp"
 
 namespace frazil::fluid {
@@ -44,9 +52,10 @@ class MlsFluxCorrection {
  public:
   MlsFluxCorrection(const mesh::Mesh& mesh, const MlsReconstructionOptions& options);
 
-  // flux[f] += dF_f (see above). h_rest_by_a: H'/a~ per cell (compute_hbya).
+  // flux[f] += dF_f (see above). u: cell velocity; sys: the momentum system of the iteration
+  // (relaxation, a~ and time coefficients for kappa_f).
   void apply(const mesh::Mesh& mesh, const FvGeometry& geom, Real density,
-             const VectorField& h_rest_by_a, const BoundaryFaceData& boundary,
+             const MomentumSystem& sys, const VectorField& u, const BoundaryFaceData& boundary,
              const BoundaryConditions* bcs, Real t, std::vector<Real>& flux) const;
 
  private:

@@ -9,17 +9,39 @@ MlsFaceIntegralGradient::MlsFaceIntegralGradient(const mesh::Mesh& mesh,
                                                  const std::vector<unsigned char>& dirichlet)
     : mesh_(&mesh), dirichlet_(dirichlet), rec_(mesh, options, dirichlet) {}
 
+std::vector<Real> MlsFaceIntegralGradient::columns(std::span<const Real> cell_values,
+                                                   std::span<const Real> boundary_values) const {
+  const Index nc = mesh_->n_cells();
+  const Index ni = mesh_->n_internal_faces();
+  std::vector<Real> field(static_cast<std::size_t>(rec_.n_columns()));
+  std::copy(cell_values.begin(), cell_values.begin() + nc, field.begin());
+  for (Index e = 0; e < rec_.n_extra(); ++e) {
+    field[nc + e] = boundary_values[rec_.extra_face(e) - ni];
+  }
+  return field;
+}
+
+void MlsFaceIntegralGradient::face_jumps(std::span<const Real> cell_values,
+                                         std::span<const Real> boundary_values,
+                                         std::span<Real> jump) const {
+  const std::vector<Real> field = columns(cell_values, boundary_values);
+  const auto& qd = rec_.quadrature();
+  for (Index f = 0; f < mesh_->n_internal_faces(); ++f) {
+    Real j = 0.0;
+    for (Index q = qd.offset[f]; q < qd.offset[f + 1]; ++q) {
+      j += qd.weights[q] * (rec_.value_right(q, field) - rec_.value_left(q, field));
+    }
+    jump[f] = j;
+  }
+}
+
 void MlsFaceIntegralGradient::apply(std::span<const Real> cell_values,
                                     std::span<const Real> boundary_values,
                                     std::span<Vec3> grad) const {
   const mesh::Mesh& m = *mesh_;
   const Index nc = m.n_cells();
   const Index ni = m.n_internal_faces();
-  std::vector<Real> field(static_cast<std::size_t>(rec_.n_columns()));
-  std::copy(cell_values.begin(), cell_values.begin() + nc, field.begin());
-  for (Index e = 0; e < rec_.n_extra(); ++e) {
-    field[nc + e] = boundary_values[rec_.extra_face(e) - ni];
-  }
+  const std::vector<Real> field = columns(cell_values, boundary_values);
   std::fill(grad.begin(), grad.begin() + nc, Vec3::Zero());
   const auto& qd = rec_.quadrature();
   for (Index f = 0; f < m.n_faces(); ++f) {

@@ -16,6 +16,11 @@
 // a varying Dirichlet pressure is reproduced to the midpoint rule only. Implements
 // GradientOperator, so it replaces the least-squares gradient of the solver
 // for p >= 2 (fluid_solver.cpp, ensure_operators).
+//
+// face_jumps gives, per internal face, the face mean of the jump of the two reconstructions,
+//   J_f = sum_G w_G [phi_R(x_G) - phi_L(x_G)]     (weights summing to 1),
+// the pressure term of the high-order Rhie–Chow variant (method.md §1.11, rhie_chow.hpp):
+// O(h^(p+1)) for smooth phi (both sides are k-exact), O(1) for a checkerboard.
 
 #include <span>
 #include <vector>
@@ -33,9 +38,15 @@ class MlsFaceIntegralGradient final : public GradientOperator {
                           const std::vector<unsigned char>& dirichlet);
   void apply(std::span<const Real> cell_values, std::span<const Real> boundary_values,
              std::span<Vec3> grad) const override;
+  // jump[f] = J_f for the internal faces f < n_internal_faces (jump.size() >= that).
+  void face_jumps(std::span<const Real> cell_values, std::span<const Real> boundary_values,
+                  std::span<Real> jump) const;
   const MlsFaceReconstruction& reconstruction() const { return rec_; }
 
  private:
+  // [cell values, boundary values at the Dirichlet nodes]: the layout of rec_.
+  std::vector<Real> columns(std::span<const Real> cell_values,
+                            std::span<const Real> boundary_values) const;
   const mesh::Mesh* mesh_;
   std::vector<unsigned char> dirichlet_;
   MlsFaceReconstruction rec_;

@@ -4,7 +4,7 @@ namespace frazil::fluid {
 
 void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
                          const MomentumSystem& sys, const FluidState& st, const VectorField& h,
-                         FaceFluxPrediction& out) {
+                         FaceFluxPrediction& out, std::span<const Real> pressure_jump) {
   const Index nc = mesh.n_cells();
   const Index nf = mesh.n_faces();
   const Index ni = mesh.n_internal_faces();
@@ -12,6 +12,7 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
   const Real relax = 1.0 - sys.alpha;
   const bool transient = sys.time.dt > 0.0;
   const bool two_levels = transient && sys.time.beta2 != 0.0;
+  const bool high_order_p = !pressure_jump.empty();  // method.md §1.11 jump form (header)
   out.flux.assign(static_cast<std::size_t>(nf), 0.0);
   out.p_coeff.assign(static_cast<std::size_t>(nf), 0.0);
   out.d_face.assign(static_cast<std::size_t>(nf), 0.0);
@@ -78,8 +79,12 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
     const Vec3 e = s - g.t_vec[f];  // E_f = |S|^2/(d.S) d
     out.d_face[f] = df;
     out.p_coeff[f] = rho * df * g.coeff[f];
-    out.flux[f] = rho * uf.dot(s) - out.p_coeff[f] * (st.p[N] - st.p[P]) + rho * df * gp.dot(e) +
-                  memory(f, tc_f / a_f);
+    if (high_order_p) {
+      out.flux[f] = rho * uf.dot(s) - out.p_coeff[f] * pressure_jump[f] + memory(f, tc_f / a_f);
+    } else {
+      out.flux[f] = rho * uf.dot(s) - out.p_coeff[f] * (st.p[N] - st.p[P]) + rho * df * gp.dot(e) +
+                    memory(f, tc_f / a_f);
+    }
     // Face-velocity corrections (header): skewness, x'_f -> x_f with the interpolated gradient,
     // and at order 1 the Hermite term -1/2 w (1 - w) (grad u_N - grad u_P) . d; both added with
     // kappa_f = (alpha a~_f - beta0 (rho V/dt)_f)/a~_f = a0_f/a~_f so that the converged defect

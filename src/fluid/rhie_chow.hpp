@@ -45,7 +45,24 @@
 // 3 path (Kovasznay MLS, velocity order 3.0 instead of >= 3.7), hence
 // MomentumSystem::hermite_face_velocity is set only when FluidParams::order == 1, and not in a
 // run with a porous sink, whose interfaces are kinks of u (momentum_predictor.cpp).
+//
+// High-order pressure term (method.md §1.11, the default for MLS degrees p >= 2; FluidSolver
+// passes pressure_jump): on internal faces the classical bracket is replaced by the face mean of
+// the jump of the high-order pressure reconstructions, J_f = sum_G w_G [p_R(x_G) - p_L(x_G)]
+// (MlsFaceIntegralGradient::face_jumps):
+//
+//   F*_f = rho u*_f . S_f - rho D_f |S|^2/(d.S) J_f + (memory terms as above),
+//
+// i.e. per Gauss point u_G . n = 1/2 [u_L(x_G) + u_R(x_G)] . n - (D_f/delta_f) [p_R - p_L](x_G),
+// delta_f = |d.n|. u*_f here is still the linear interpolation (now including -(V/a~) grad p,
+// which the classical form cancels); MlsFluxCorrection (mls_flux_correction.hpp) replaces the
+// linear interpolation of the velocity by its Gauss-point mean 1/2 [u_L + u_R](x_G). The jump is
+// O(h^(p+1)) for smooth p instead of the classical O(h^2) bracket, and O(1) on a checkerboard. The
+// p' operator stays the compact one (p_coeff), and D_f = V_f/a~_f scales with alpha and dt like the
+// classical term, so the converged flux is again free of alpha and dt: rho sum_G w_G u_G . S - rho
+// (V_f/a0_f) |S|^2/(d.S) J_f. Boundary faces are not changed. Empty pressure_jump: classical term.
 
+#include <span>
 #include <vector>
 
 #include "fluid/fluid_state.hpp"
@@ -71,6 +88,7 @@ struct FaceFluxPrediction {
 // h_rest_by_a: H'/a~ per cell (without the old-time and relaxation parts), as compute_hbya gives.
 void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& geom, Real density,
                          const MomentumSystem& sys, const FluidState& state,
-                         const VectorField& h_rest_by_a, FaceFluxPrediction& out);
+                         const VectorField& h_rest_by_a, FaceFluxPrediction& out,
+                         std::span<const Real> pressure_jump = {});
 
 }  // namespace frazil::fluid

@@ -12,8 +12,13 @@
 // docs/validation/fluid.md, "MLS orders 2–3".
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
+#include <numbers>
+#include <string>
+#include <vector>
 
 #include "kovasznay_run.hpp"
 
@@ -78,6 +83,90 @@ TEST(KovasznayMls, DISABLED_Degree2PressureHighOrderRhieChow) {
 // Known failure: as above, measured 3.29 with the classical term.
 TEST(KovasznayMls, DISABLED_Degree3PressureHighOrderRhieChow) {
   EXPECT_GE(study(3).op, 3.7);
+}
+
+// Relaxation and time-step consistency of the p >= 2 face fluxes (method.md §2.3, §1.11: the
+// high-order Rhie–Chow term keeps the compact p' operator and the stored-flux memory terms): the
+// same discrete steady state from steady SIMPLE with two (alpha_u, alpha_p) pairs and from BDF1
+// / BDF2 time stepping with two dt, on the 9 x 12 Kovasznay mesh (exact velocity on the
+// boundary, started from the exact solution). The order-1 counterparts are in
+// test_cavity.cpp / test_taylor_green.cpp. Before the Gauss-point flux correction was written
+// with kappa_f u (mls_flux_correction.hpp) the time-stepped states were 2.8e-2 (bdf1, dt = 1) and
+// 2.1e-2 (bdf2, dt = 2) off the steady one; now 7e-10 (relaxation: 2e-9).
+struct Run {
+  double alpha_u = 0.8, alpha_p = 0.3;
+  double dt = 0.0;  // 0: steady
+  int steps = 0;
+  std::string scheme = "bdf1";
+};
+
+std::vector<double> kovasznay_state(int order, const Run& r) {
+  const double re = 40.0;
+  const double pi = std::numbers::pi;
+  const double lam = re / 2.0 - std::sqrt(re * re / 4.0 + 4.0 * pi * pi);
+  auto exact_u = [=](const Vec3& xm) {
+    const Vec3 x = xm + Vec3(-0.5, -0.5, 0.0);
+    return Vec3(1.0 - std::exp(lam * x.x()) * std::cos(2 * pi * x.y()),
+                lam / (2 * pi) * std::exp(lam * x.x()) * std::sin(2 * pi * x.y()), 0.0);
+  };
+  const mesh::Mesh m = mesh::make_channel_2d({1.5, 2.0, 9, 12, 1.0, false, std::nullopt});
+  FluidParams prm;
+  prm.order = order;
+  prm.density = 1.0;
+  prm.viscosity = 1.0 / re;
+  prm.relax_velocity = r.alpha_u;
+  prm.relax_pressure = r.alpha_p;
+  prm.time_scheme = r.scheme;
+  prm.outer_tolerance = 1e-11;
+  prm.max_outer_iterations = 400;
+  prm.max_steady_iterations = 6000;
+  prm.momentum_solver.rel_tolerance = 1e-11;
+  prm.pressure_solver.rel_tolerance = 1e-11;
+  BoundaryConditions bcs(m);
+  const PatchBc exact = PatchBc::velocity_inlet([=](const Vec3& x, Real) { return exact_u(x); });
+  for (const char* patch : {"inlet", "outlet", "bottom", "top"}) bcs.set(patch, exact);
+  FluidSolver s(m, prm, bcs);
+  s.set_initial_condition(exact_u, [](const Vec3&) { return 0.0; });
+  if (r.dt > 0.0) {
+    s.set_previous_level(exact_u, r.dt);
+    for (int k = 0; k < r.steps; ++k) EXPECT_TRUE(s.step(r.dt).converged) << "step " << k;
+  } else {
+    EXPECT_TRUE(s.solve_steady().converged);
+  }
+  std::vector<double> out(s.velocity()[0]);
+  out.insert(out.end(), s.velocity()[1].begin(), s.velocity()[1].end());
+  double mean = 0.0;
+  for (const Real v : s.pressure()) mean += v;
+  mean /= static_cast<double>(s.pressure().size());
+  for (const Real v : s.pressure()) out.push_back(v - mean);
+  return out;
+}
+
+double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) d = std::max(d, std::abs(a[k] - b[k]));
+  return d;
+}
+
+TEST(KovasznayMls, Degree2SteadySolutionIndependentOfRelaxation) {
+  const std::vector<double> a = kovasznay_state(2, {.alpha_u = 0.8, .alpha_p = 0.3});
+  const std::vector<double> b = kovasznay_state(2, {.alpha_u = 0.6, .alpha_p = 0.5});
+  const double d = max_difference(a, b);
+  std::printf("kovasznay mls p=2 9x12: max |state(0.8, 0.3) - state(0.6, 0.5)| %.2e\n", d);
+  EXPECT_LT(d, 1e-8);
+}
+
+TEST(KovasznayMls, Degree2SteadyStateIndependentOfDt) {
+  const std::vector<double> a = kovasznay_state(2, {.alpha_u = 0.8, .alpha_p = 0.3});
+  const std::vector<double> b =
+      kovasznay_state(2, {.alpha_u = 0.7, .alpha_p = 0.3, .dt = 1.0, .steps = 100});
+  const std::vector<double> c = kovasznay_state(
+      2, {.alpha_u = 0.7, .alpha_p = 0.3, .dt = 2.0, .steps = 50, .scheme = "bdf2"});
+  const double dab = max_difference(a, b), dac = max_difference(a, c);
+  std::printf("kovasznay mls p=2 9x12: max |steady - bdf1 dt 1| %.2e, |steady - bdf2 dt 2| %.2e\n",
+              dab, dac);
+  EXPECT_LT(dab, 1e-8);
+  EXPECT_LT(dac, 1e-8);
 }
 
 }  // namespace
