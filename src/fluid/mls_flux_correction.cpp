@@ -33,6 +33,20 @@ void MlsFluxCorrection::apply(const mesh::Mesh& mesh, const FvGeometry& geom, Re
                               const MomentumSystem& sys, const VectorField& u,
                               const BoundaryFaceData& boundary, const BoundaryConditions* bcs,
                               Real t, std::vector<Real>& flux) const {
+  correct(mesh, geom, density, &sys, u, boundary, bcs, t, flux);
+}
+
+void MlsFluxCorrection::apply(const mesh::Mesh& mesh, const FvGeometry& geom, Real density,
+                              const VectorField& u, const BoundaryFaceData& boundary,
+                              const BoundaryConditions* bcs, Real t,
+                              std::vector<Real>& flux) const {
+  correct(mesh, geom, density, nullptr, u, boundary, bcs, t, flux);
+}
+
+void MlsFluxCorrection::correct(const mesh::Mesh& mesh, const FvGeometry& geom, Real density,
+                                const MomentumSystem* sys, const VectorField& u,
+                                const BoundaryFaceData& boundary, const BoundaryConditions* bcs,
+                                Real t, std::vector<Real>& flux) const {
   const Index ni = mesh.n_internal_faces();
   const int dim = mesh.dim();
   const auto& qd = rec_.quadrature();
@@ -49,9 +63,12 @@ void MlsFluxCorrection::apply(const mesh::Mesh& mesh, const FvGeometry& geom, Re
       d += (uq - (w * u[i][P] + (1.0 - w) * u[i][N])) * s[i];
     }
     // kappa_f = (alpha a~_f - beta0 (rho V/dt)_f) / a~_f, interpolated as in rhie_chow.cpp.
-    const Real a_f = w * sys.a_tilde[P] + (1.0 - w) * sys.a_tilde[N];
-    const Real tc_f = w * sys.time_coeff[P] + (1.0 - w) * sys.time_coeff[N];
-    const Real kappa = (sys.alpha * a_f - sys.time.beta0 * tc_f) / a_f;
+    Real kappa = 1.0;
+    if (sys != nullptr) {
+      const Real a_f = w * sys->a_tilde[P] + (1.0 - w) * sys->a_tilde[N];
+      const Real tc_f = w * sys->time_coeff[P] + (1.0 - w) * sys->time_coeff[N];
+      kappa = (sys->alpha * a_f - sys->time.beta0 * tc_f) / a_f;
+    }
     flux[f] += density * kappa * d;
   }
   const std::vector<Vec3> ub = boundary_gauss_velocity(mesh, qd, boundary, bcs, t);

@@ -57,8 +57,16 @@ class MlsFluxCorrection {
   void apply(const mesh::Mesh& mesh, const FvGeometry& geom, Real density,
              const MomentumSystem& sys, const VectorField& u, const BoundaryFaceData& boundary,
              const BoundaryConditions* bcs, Real t, std::vector<Real>& flux) const;
+  // The same with kappa_f = 1 (a velocity-like cell field u, no momentum system).
+  void apply(const mesh::Mesh& mesh, const FvGeometry& geom, Real density, const VectorField& u,
+             const BoundaryFaceData& boundary, const BoundaryConditions* bcs, Real t,
+             std::vector<Real>& flux) const;
 
  private:
+  void correct(const mesh::Mesh& mesh, const FvGeometry& geom, Real density,
+               const MomentumSystem* sys, const VectorField& u, const BoundaryFaceData& boundary,
+               const BoundaryConditions* bcs, Real t, std::vector<Real>& flux) const;
+
   MlsFaceReconstruction rec_;  // no Dirichlet nodes: h has no boundary value
 };
 

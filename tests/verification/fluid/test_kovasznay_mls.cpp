@@ -100,7 +100,8 @@ struct Run {
   std::string scheme = "bdf1";
 };
 
-std::vector<double> kovasznay_state(int order, const Run& r) {
+std::vector<double> kovasznay_state(int order, const Run& r, Index nx = 9,
+                                    bool report_regions = false) {
   const double re = 40.0;
   const double pi = std::numbers::pi;
   const double lam = re / 2.0 - std::sqrt(re * re / 4.0 + 4.0 * pi * pi);
@@ -109,7 +110,7 @@ std::vector<double> kovasznay_state(int order, const Run& r) {
     return Vec3(1.0 - std::exp(lam * x.x()) * std::cos(2 * pi * x.y()),
                 lam / (2 * pi) * std::exp(lam * x.x()) * std::sin(2 * pi * x.y()), 0.0);
   };
-  const mesh::Mesh m = mesh::make_channel_2d({1.5, 2.0, 9, 12, 1.0, false, std::nullopt});
+  const mesh::Mesh m = mesh::make_channel_2d({1.5, 2.0, nx, nx * 4 / 3, 1.0, false, std::nullopt});
   FluidParams prm;
   prm.order = order;
   prm.density = 1.0;
@@ -132,6 +133,32 @@ std::vector<double> kovasznay_state(int order, const Run& r) {
     for (int k = 0; k < r.steps; ++k) EXPECT_TRUE(s.step(r.dt).converged) << "step " << k;
   } else {
     EXPECT_TRUE(s.solve_steady().converged);
+  }
+  if (report_regions) {  // pressure error in the two cell layers along the boundary vs inside
+    auto exact_p = [=](const Vec3& xm) {
+      return 0.5 * (1.0 - std::exp(2.0 * lam * (xm.x() - 0.5)));
+    };
+    const double h = testing::mesh_size(m);
+    std::vector<double> ep(static_cast<std::size_t>(m.n_cells()));
+    double vol = 0.0, shift = 0.0;
+    for (Index c = 0; c < m.n_cells(); ++c) {
+      ep[c] = testing::cell_average(m, c, exact_p);
+      shift += (s.pressure()[c] - ep[c]) * m.cell_volume(c);
+      vol += m.cell_volume(c);
+    }
+    shift /= vol;
+    double band = 0.0, inner = 0.0, emax = 0.0;
+    Vec3 xmax = Vec3::Zero();
+    for (Index c = 0; c < m.n_cells(); ++c) {
+      const Vec3 x = m.cell_centroid(c);
+      const double e = s.pressure()[c] - ep[c] - shift;
+      const double dist = std::min({x.x(), 1.5 - x.x(), x.y(), 2.0 - x.y()});
+      (dist < 2.0 * h ? band : inner) += e * e * m.cell_volume(c);
+      if (std::abs(e) > emax) emax = std::abs(e), xmax = x;
+    }
+    std::printf(
+        "kovasznay mls p=%d nx=%d pressure L2 band %.3e inner %.3e max %.3e at (%.3f, %.3f)\n",
+        order, nx, std::sqrt(band / vol), std::sqrt(inner / vol), emax, xmax.x(), xmax.y());
   }
   std::vector<double> out(s.velocity()[0]);
   out.insert(out.end(), s.velocity()[1].begin(), s.velocity()[1].end());
@@ -167,6 +194,16 @@ TEST(KovasznayMls, Degree2SteadyStateIndependentOfDt) {
               dab, dac);
   EXPECT_LT(dab, 1e-8);
   EXPECT_LT(dac, 1e-8);
+}
+
+// Diagnostic (prints only): where the p >= 2 pressure error sits, boundary band (two cell layers)
+// against the interior, on nx = 18, 24, 36.
+TEST(KovasznayMls, DISABLED_PressureErrorByRegion) {
+  for (const int order : {2, 3}) {
+    for (const Index nx : {18, 24, 36}) {
+      kovasznay_state(order, {.alpha_u = 0.8, .alpha_p = 0.3}, nx, true);
+    }
+  }
 }
 
 }  // namespace
