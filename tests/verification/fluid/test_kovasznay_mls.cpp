@@ -4,12 +4,12 @@
 // observed L2 orders of u, v, p against exact cell averages on 5 meshes (nx = 9 ... 36, ratio
 // 4), fitted on the finest three, asserted against the method.md §1.12 table:
 //   velocity  p = 2: >= 2.7,  p = 3: >= 3.7;
-//   pressure  >= 2 / >= 3 with the classical Rhie–Chow pressure term (what rhie_chow.cpp
-//             implements), >= 2.7 / >= 3.7 with the high-order term of §1.11 (not implemented:
-//             those two gates are DISABLED_ tests, measured 2.37 / 3.29 on 2026-12-17).
-// Measured (2026-12-17): p = 2 u 2.79, v 3.10, p 2.37; p = 3 u 4.33, v 4.99, p 3.29. The
-// pairwise p = 2 velocity order on the finest pair is lower (u 2.61): see
-// docs/validation/fluid.md, "MLS orders 2–3".
+//   pressure  >= 2 / >= 3 (the classical Rhie–Chow term's orders), >= 2.7 / >= 3.7 with the
+//             high-order term of §1.11, which rhie_chow.cpp now uses for p >= 2: those two
+//             gates still fail and stay DISABLED_ (measured 2.38 / 3.41 on 2026-12-17).
+// Measured (2026-12-17, high-order term): p = 2 u 2.83, v 3.12, p 2.38; p = 3 u 4.42, v 4.97,
+// p 3.41 (classical term: 2.79, 3.10, 2.37; 4.33, 4.99, 3.29). The pairwise p = 2 velocity order
+// on the finest pair is lower (u 2.62): see docs/validation/fluid.md, "MLS orders 2–3".
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -73,14 +73,17 @@ TEST(KovasznayMls, Degree3Pressure) {
   EXPECT_GE(study(3).op, 3.0);
 }
 
-// Known failure: needs the high-order Rhie–Chow pressure term of method.md §1.11 (jump of the
-// pressure reconstructions at the Gauss points) in rhie_chow.cpp; measured 2.37 with the
-// classical term.
+// Known failure (2026-12-17), with the high-order Rhie–Chow pressure term of method.md §1.11
+// implemented (rhie_chow.hpp, for p >= 2): fitted 2.38 (pairwise 2.71, 3.07, 2.74, 2.15; 2.37
+// with the classical term). The bracket was not the limiting error: at nx = 36 the interior
+// pressure error (away from the two boundary cell layers) converges at ~1.7-2.0
+// (DISABLED_PressureErrorByRegion; docs/validation/fluid.md, "MLS orders 2–3").
 TEST(KovasznayMls, DISABLED_Degree2PressureHighOrderRhieChow) {
   EXPECT_GE(study(2).op, 2.7);
 }
 
-// Known failure: as above, measured 3.29 with the classical term.
+// Known failure (2026-12-17): fitted 3.41 with the high-order term (pairwise 4.74, 2.54, 3.36,
+// 3.45; 3.29 with the classical term); the boundary band dominates (order 3.5).
 TEST(KovasznayMls, DISABLED_Degree3PressureHighOrderRhieChow) {
   EXPECT_GE(study(3).op, 3.7);
 }
