@@ -4,16 +4,21 @@
 // observed L2 orders of u, v, p against exact cell averages on 5 meshes (nx = 9 ... 36, ratio
 // 4), fitted on the finest three, asserted against the method.md §1.12 table:
 //   velocity  p = 2: >= 2.7,  p = 3: >= 3.7;
-//   pressure  >= 2 / >= 3 with the classical Rhie–Chow pressure term (what rhie_chow.cpp
-//             implements), >= 2.7 / >= 3.7 with the high-order term of §1.11 (not implemented:
-//             those two gates are DISABLED_ tests, measured 2.37 / 3.29 on 2026-12-17).
-// Measured (2026-12-17): p = 2 u 2.79, v 3.10, p 2.37; p = 3 u 4.33, v 4.99, p 3.29. The
-// pairwise p = 2 velocity order on the finest pair is lower (u 2.61): see
-// docs/validation/fluid.md, "MLS orders 2–3".
+//   pressure  >= 2 / >= 3 (the classical Rhie–Chow term's orders), >= 2.7 / >= 3.7 with the
+//             high-order term of §1.11, which rhie_chow.cpp now uses for p >= 2: those two
+//             gates still fail and stay DISABLED_ (measured 2.38 / 3.41 on 2026-12-17).
+// Measured (2026-12-17, high-order term): p = 2 u 2.83, v 3.12, p 2.38; p = 3 u 4.42, v 4.97,
+// p 3.41 (classical term: 2.79, 3.10, 2.37; 4.33, 4.99, 3.29). The pairwise p = 2 velocity order
+// on the finest pair is lower (u 2.62): see docs/validation/fluid.md, "MLS orders 2–3".
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
+#include <numbers>
+#include <string>
+#include <vector>
 
 #include "kovasznay_run.hpp"
 
@@ -68,16 +73,140 @@ TEST(KovasznayMls, Degree3Pressure) {
   EXPECT_GE(study(3).op, 3.0);
 }
 
-// Known failure: needs the high-order Rhie–Chow pressure term of method.md §1.11 (jump of the
-// pressure reconstructions at the Gauss points) in rhie_chow.cpp; measured 2.37 with the
-// classical term.
+// Known failure (2026-12-17), with the high-order Rhie–Chow pressure term of method.md §1.11
+// implemented (rhie_chow.hpp, for p >= 2): fitted 2.38 (pairwise 2.71, 3.07, 2.74, 2.15; 2.37
+// with the classical term). The bracket was not the limiting error: at nx = 36 the interior
+// pressure error (away from the two boundary cell layers) converges at ~1.7-2.0
+// (DISABLED_PressureErrorByRegion; docs/validation/fluid.md, "MLS orders 2–3").
 TEST(KovasznayMls, DISABLED_Degree2PressureHighOrderRhieChow) {
   EXPECT_GE(study(2).op, 2.7);
 }
 
-// Known failure: as above, measured 3.29 with the classical term.
+// Known failure (2026-12-17): fitted 3.41 with the high-order term (pairwise 4.74, 2.54, 3.36,
+// 3.45; 3.29 with the classical term); the boundary band dominates (order 3.5).
 TEST(KovasznayMls, DISABLED_Degree3PressureHighOrderRhieChow) {
   EXPECT_GE(study(3).op, 3.7);
+}
+
+// Relaxation and time-step consistency of the p >= 2 face fluxes (method.md §2.3, §1.11: the
+// high-order Rhie–Chow term keeps the compact p' operator and the stored-flux memory terms): the
+// same discrete steady state from steady SIMPLE with two (alpha_u, alpha_p) pairs and from BDF1
+// / BDF2 time stepping with two dt, on the 9 x 12 Kovasznay mesh (exact velocity on the
+// boundary, started from the exact solution). The order-1 counterparts are in
+// test_cavity.cpp / test_taylor_green.cpp. Before the Gauss-point flux correction was written
+// with kappa_f u (mls_flux_correction.hpp) the time-stepped states were 2.8e-2 (bdf1, dt = 1) and
+// 2.1e-2 (bdf2, dt = 2) off the steady one; now 7e-10 (relaxation: 2e-9).
+struct Run {
+  double alpha_u = 0.8, alpha_p = 0.3;
+  double dt = 0.0;  // 0: steady
+  int steps = 0;
+  std::string scheme = "bdf1";
+};
+
+std::vector<double> kovasznay_state(int order, const Run& r, Index nx = 9,
+                                    bool report_regions = false) {
+  const double re = 40.0;
+  const double pi = std::numbers::pi;
+  const double lam = re / 2.0 - std::sqrt(re * re / 4.0 + 4.0 * pi * pi);
+  auto exact_u = [=](const Vec3& xm) {
+    const Vec3 x = xm + Vec3(-0.5, -0.5, 0.0);
+    return Vec3(1.0 - std::exp(lam * x.x()) * std::cos(2 * pi * x.y()),
+                lam / (2 * pi) * std::exp(lam * x.x()) * std::sin(2 * pi * x.y()), 0.0);
+  };
+  const mesh::Mesh m = mesh::make_channel_2d({1.5, 2.0, nx, nx * 4 / 3, 1.0, false, std::nullopt});
+  FluidParams prm;
+  prm.order = order;
+  prm.density = 1.0;
+  prm.viscosity = 1.0 / re;
+  prm.relax_velocity = r.alpha_u;
+  prm.relax_pressure = r.alpha_p;
+  prm.time_scheme = r.scheme;
+  prm.outer_tolerance = 1e-11;
+  prm.max_outer_iterations = 400;
+  prm.max_steady_iterations = 6000;
+  prm.momentum_solver.rel_tolerance = 1e-11;
+  prm.pressure_solver.rel_tolerance = 1e-11;
+  BoundaryConditions bcs(m);
+  const PatchBc exact = PatchBc::velocity_inlet([=](const Vec3& x, Real) { return exact_u(x); });
+  for (const char* patch : {"inlet", "outlet", "bottom", "top"}) bcs.set(patch, exact);
+  FluidSolver s(m, prm, bcs);
+  s.set_initial_condition(exact_u, [](const Vec3&) { return 0.0; });
+  if (r.dt > 0.0) {
+    s.set_previous_level(exact_u, r.dt);
+    for (int k = 0; k < r.steps; ++k) EXPECT_TRUE(s.step(r.dt).converged) << "step " << k;
+  } else {
+    EXPECT_TRUE(s.solve_steady().converged);
+  }
+  if (report_regions) {  // pressure error in the two cell layers along the boundary vs inside
+    auto exact_p = [=](const Vec3& xm) {
+      return 0.5 * (1.0 - std::exp(2.0 * lam * (xm.x() - 0.5)));
+    };
+    const double h = testing::mesh_size(m);
+    std::vector<double> ep(static_cast<std::size_t>(m.n_cells()));
+    double vol = 0.0, shift = 0.0;
+    for (Index c = 0; c < m.n_cells(); ++c) {
+      ep[c] = testing::cell_average(m, c, exact_p);
+      shift += (s.pressure()[c] - ep[c]) * m.cell_volume(c);
+      vol += m.cell_volume(c);
+    }
+    shift /= vol;
+    double band = 0.0, inner = 0.0, emax = 0.0;
+    Vec3 xmax = Vec3::Zero();
+    for (Index c = 0; c < m.n_cells(); ++c) {
+      const Vec3 x = m.cell_centroid(c);
+      const double e = s.pressure()[c] - ep[c] - shift;
+      const double dist = std::min({x.x(), 1.5 - x.x(), x.y(), 2.0 - x.y()});
+      (dist < 2.0 * h ? band : inner) += e * e * m.cell_volume(c);
+      if (std::abs(e) > emax) emax = std::abs(e), xmax = x;
+    }
+    std::printf(
+        "kovasznay mls p=%d nx=%d pressure L2 band %.3e inner %.3e max %.3e at (%.3f, %.3f)\n",
+        order, nx, std::sqrt(band / vol), std::sqrt(inner / vol), emax, xmax.x(), xmax.y());
+  }
+  std::vector<double> out(s.velocity()[0]);
+  out.insert(out.end(), s.velocity()[1].begin(), s.velocity()[1].end());
+  double mean = 0.0;
+  for (const Real v : s.pressure()) mean += v;
+  mean /= static_cast<double>(s.pressure().size());
+  for (const Real v : s.pressure()) out.push_back(v - mean);
+  return out;
+}
+
+double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) d = std::max(d, std::abs(a[k] - b[k]));
+  return d;
+}
+
+TEST(KovasznayMls, Degree2SteadySolutionIndependentOfRelaxation) {
+  const std::vector<double> a = kovasznay_state(2, {.alpha_u = 0.8, .alpha_p = 0.3});
+  const std::vector<double> b = kovasznay_state(2, {.alpha_u = 0.6, .alpha_p = 0.5});
+  const double d = max_difference(a, b);
+  std::printf("kovasznay mls p=2 9x12: max |state(0.8, 0.3) - state(0.6, 0.5)| %.2e\n", d);
+  EXPECT_LT(d, 1e-8);
+}
+
+TEST(KovasznayMls, Degree2SteadyStateIndependentOfDt) {
+  const std::vector<double> a = kovasznay_state(2, {.alpha_u = 0.8, .alpha_p = 0.3});
+  const std::vector<double> b =
+      kovasznay_state(2, {.alpha_u = 0.7, .alpha_p = 0.3, .dt = 1.0, .steps = 100});
+  const std::vector<double> c = kovasznay_state(
+      2, {.alpha_u = 0.7, .alpha_p = 0.3, .dt = 2.0, .steps = 50, .scheme = "bdf2"});
+  const double dab = max_difference(a, b), dac = max_difference(a, c);
+  std::printf("kovasznay mls p=2 9x12: max |steady - bdf1 dt 1| %.2e, |steady - bdf2 dt 2| %.2e\n",
+              dab, dac);
+  EXPECT_LT(dab, 1e-8);
+  EXPECT_LT(dac, 1e-8);
+}
+
+// Diagnostic (prints only): where the p >= 2 pressure error sits, boundary band (two cell layers)
+// against the interior, on nx = 18, 24, 36.
+TEST(KovasznayMls, DISABLED_PressureErrorByRegion) {
+  for (const int order : {2, 3}) {
+    for (const Index nx : {18, 24, 36}) {
+      kovasznay_state(order, {.alpha_u = 0.8, .alpha_p = 0.3}, nx, true);
+    }
+  }
 }
 
 }  // namespace
