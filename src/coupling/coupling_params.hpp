@@ -24,7 +24,8 @@ std::string_view dilute_drag_name(DiluteDrag d);
 struct CouplingParams {
   CouplingMode mode = CouplingMode::consistent;
   // 2D: closures see alpha_3D = 0.8574 alpha_2D^1.5 (method.md §4.2). The paper mode of the
-  // filter case sets it false (the paper does not say; it used alpha_2D).
+  // filter case sets it false (the paper does not say; it used alpha_2D). Case key:
+  // coupling.closure_solid_fraction = auto (the mode's choice) | area (false) | mapped (true).
   bool map_2d_to_3d = true;
   // Consistent mode: dilute branch of the blended closure, Wen–Yu (default) or Di Felice
   // (closures/blended_drag.hpp); the Ergun branch takes over in the deposit either way.

@@ -21,8 +21,10 @@
 //              and +0.3 m/s and the pressure drop came out 3x that of taylor and host_cell
 //              (docs/performance/coupling.md). Anchored, u(x_I) = u_I exactly for any field.
 //              With cell-average values (MlsInterpolationOptions::cell_averages, not used by the
-//              coupled step, whose values are centroid values) the plain approximant is used:
-//              anchoring would need the approximant's average over I, not its centroid value.
+//              coupled step) the plain approximant is used: anchoring would need the
+//              approximant's average over I, not its centroid value. The coupled step reads the
+//              fluid's values as centroid values, true at fluid.order = 1 only; at order >= 2
+//              they are cell averages, so CoupledSystem refuses mls there (InputError).
 //   host_cell  zeroth order (the host cell's value): the baseline of the tests.
 // Measured error orders and cost per particle: docs/performance/coupling.md and
 // tests/unit/coupling/test_coupling_interpolation.cpp.
