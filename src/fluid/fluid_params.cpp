@@ -1,5 +1,6 @@
 #include "fluid/fluid_params.hpp"
 
+#include <numbers>
 #include <string>
 
 #include "core/error.hpp"
@@ -30,8 +31,8 @@ void validate(const FluidParams& p) {
           "[1, inf)");
   require(p.outer_tolerance > 0.0, "outer_tolerance", p.outer_tolerance, "(0, inf)");
   require(p.piso_correctors >= 1, "piso_correctors", p.piso_correctors, "[1, inf)");
-  require(p.non_orthogonal_correctors >= 0, "non_orthogonal_correctors",
-          p.non_orthogonal_correctors, "[0, inf)");
+  require(p.non_orthogonal_correctors >= -1, "non_orthogonal_correctors",
+          p.non_orthogonal_correctors, "[0, inf) (or -1: auto)");
   require(p.divergence_factor > 1.0, "divergence_factor", p.divergence_factor, "(1, inf)");
   if (p.algorithm != "simple" && p.algorithm != "simplec" && p.algorithm != "piso") {
     throw InputError("fluid.algorithm = '" + p.algorithm + "' (valid: simple, simplec, piso)");
@@ -43,6 +44,12 @@ void validate(const FluidParams& p) {
     throw InputError("fluid.porous_viscosity = '" + p.porous_viscosity +
                      "' (valid: fluid, mixture)");
   }
+}
+
+int effective_non_orthogonal_correctors(const FluidParams& p, Real max_non_orthogonality) {
+  if (p.non_orthogonal_correctors >= 0) return p.non_orthogonal_correctors;
+  const Real threshold = kAutoNonOrthogonalThresholdDeg * std::numbers::pi / 180.0;
+  return max_non_orthogonality > threshold ? 1 : 0;
 }
 
 Real effective_relax_pressure(const FluidParams& p) {

@@ -45,11 +45,16 @@ struct FluidParams {
   Real relax_velocity = 0.7;         // alpha_u in (0, 1], implicit (Patankar) relaxation
   // alpha_p in (0, 1], or 0 = the algorithm's default: 0.3 for simple, 1 for simplec.
   Real relax_pressure = 0.0;
-  int max_outer_iterations = 30;      // transient SIMPLE outer iterations per step, >= 1
-  int max_steady_iterations = 5000;   // steady SIMPLE iterations, >= 1
-  Real outer_tolerance = 1e-6;        // stop when all normalised residuals <= this, > 0
-  int piso_correctors = 2;            // PISO pressure correctors per step, >= 1
-  int non_orthogonal_correctors = 0;  // extra p' solves with the deferred T_f term, >= 0
+  int max_outer_iterations = 30;     // transient SIMPLE outer iterations per step, >= 1
+  int max_steady_iterations = 5000;  // steady SIMPLE iterations, >= 1
+  Real outer_tolerance = 1e-6;       // stop when all normalised residuals <= this, > 0
+  int piso_correctors = 2;           // PISO pressure correctors per step, >= 1
+  // Extra p' solves with the deferred non-orthogonal term T_f updated (method.md §2.4), >= 0,
+  // or -1 = auto: 1 when the mesh's max non-orthogonality exceeds
+  // kAutoNonOrthogonalThresholdDeg, else 0 (effective_non_orthogonal_correctors). Without it
+  // steady SIMPLE diverges on split-square triangles (26.6 deg) from 32x16 cells on
+  // (docs/validation/fluid.md, Poiseuille on split triangles).
+  int non_orthogonal_correctors = -1;
   // Stop the run (frazil::RunError) when a residual exceeds divergence_factor times its first
   // value, or a field becomes NaN/Inf.
   Real divergence_factor = 1e6;
@@ -61,6 +66,13 @@ struct FluidParams {
 
 // Throws frazil::InputError naming the offending member and its allowed range.
 void validate(const FluidParams& params);
+
+// Mesh non-orthogonality (deg) above which non_orthogonal_correctors = -1 gives 1 corrector.
+inline constexpr Real kAutoNonOrthogonalThresholdDeg = 20.0;
+
+// The number of non-orthogonal correctors to run: non_orthogonal_correctors when >= 0, else 1
+// if max_non_orthogonality (rad, FvGeometry) > kAutoNonOrthogonalThresholdDeg, else 0.
+int effective_non_orthogonal_correctors(const FluidParams& params, Real max_non_orthogonality);
 
 // The pressure relaxation SIMPLE/SIMPLEC use: relax_pressure, or its algorithm default when 0.
 Real effective_relax_pressure(const FluidParams& params);

@@ -283,13 +283,9 @@ void FluidSolver::correct(Real alpha_p, IterationReport& report) {
     mls_flux_->apply(m, geom_, params_.density, h_rest_by_a_, state_.boundary, &bcs_,
                      state_.time + momentum_.time.dt, prediction_.flux);
   }
-  const PressureInputs in{m,
-                          geom_,
-                          pattern_,
-                          state_.boundary,
-                          *grad_p_op_,
-                          bcs_.pressure_is_floating(),
-                          params_.non_orthogonal_correctors};
+  const int non_orth = effective_non_orthogonal_correctors(params_, geom_.max_non_orthogonality);
+  const PressureInputs in{
+      m, geom_, pattern_, state_.boundary, *grad_p_op_, bcs_.pressure_is_floating(), non_orth};
   const PressureReport pr = correct_pressure(in, prediction_, *pressure_solver_, pressure_matrix_,
                                              p_prime_, grad_p_prime_);
   report.continuity = std::max(report.continuity, pr.continuity);

@@ -1,5 +1,7 @@
 #include "fluid/fv_geometry.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "core/error.hpp"
@@ -39,6 +41,8 @@ FvGeometry build_fv_geometry(const mesh::Mesh& mesh) {
       g.weight[f] = w;
       const Vec3 skew = xf - (w * xp + (1.0 - w) * xn);
       if (skew.squaredNorm() > 1e-20 * d.squaredNorm()) g.skew[f] = skew;
+      const Real cos_angle = std::clamp(ds / (d.norm() * s.norm()), -1.0, 1.0);
+      g.max_non_orthogonality = std::max(g.max_non_orthogonality, std::acos(cos_angle));
     } else {
       g.wall_distance[f] = ds / s.norm();
     }

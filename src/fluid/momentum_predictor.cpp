@@ -195,6 +195,11 @@ void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
       case FaceVelocityBc::zero_gradient:
         if (F >= 0.0) {
           a[P] += F;
+          // Outflow value at the foot of the normal line (rhie_chow.cpp, zero_gradient): the
+          // tangential offset grad u_P . r_t deferred.
+          const Vec3 nrm = s.normalized();
+          const Vec3 rt = g.r_owner[f] - g.r_owner[f].dot(nrm) * nrm;
+          for (int i = 0; i < dim; ++i) sys.rhs_rest[i][P] -= F * st.grad_u[i][P].dot(rt);
         } else {
           for (int i = 0; i < dim; ++i) sys.rhs_rest[i][P] -= F * st.u[i][P];
         }

@@ -128,6 +128,20 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
         out.flux[f] = rho * ustar[P].dot(s) - rho * df * g.coeff[f] * (pb - st.p[P]) +
                       rho * df * st.grad_p[P].dot(e) +
                       memory(f, sys.time_coeff[P] / sys.a_tilde[P]);
+        // grad u . n = 0 holds the face value at the foot x_P' = x_f - delta n of the normal
+        // line through x_f, not at x_P: u_f = u_P + grad u_P . (r_P - (r_P . n) n). The offset
+        // is 0 on quads/hexes and O(h) on split triangles/tets, where the flux of u_P alone
+        // shifts the outflow profile (an O(1) pressure error at the outlet corners). Added with
+        // kappa like the face-velocity corrections above, so the converged flux carries all of it.
+        {
+          const Vec3 nrm = s.normalized();
+          const Vec3 rt = g.r_owner[f] - g.r_owner[f].dot(nrm) * nrm;
+          Vec3 du = Vec3::Zero();
+          for (int i = 0; i < dim; ++i) du[i] = st.grad_u[i][P].dot(rt);
+          const Real kappa =
+              (sys.alpha * sys.a_tilde[P] - sys.time.beta0 * sys.time_coeff[P]) / sys.a_tilde[P];
+          out.flux[f] += rho * kappa * du.dot(s);
+        }
         break;
       }
     }
