@@ -283,7 +283,13 @@ void FluidSolver::correct(Real alpha_p, IterationReport& report) {
     mls_flux_->apply(m, geom_, params_.density, h_rest_by_a_, state_.boundary, &bcs_,
                      state_.time + momentum_.time.dt, prediction_.flux);
   }
-  const int non_orth = effective_non_orthogonal_correctors(params_, geom_.max_non_orthogonality);
+  // Auto correctors stay off with a porous jump: the deferred T_f term takes the cell gradients
+  // of p', which do not see the p' jump at the zone (added below), and the plug flow through a
+  // Darcy jump on split triangles then diverges (docs/validation/fluid.md, triangle Poiseuille).
+  const int non_orth =
+      porous_jump_ && params_.non_orthogonal_correctors < 0
+          ? 0
+          : effective_non_orthogonal_correctors(params_, geom_.max_non_orthogonality);
   const PressureInputs in{
       m, geom_, pattern_, state_.boundary, *grad_p_op_, bcs_.pressure_is_floating(), non_orth};
   const PressureReport pr = correct_pressure(in, prediction_, *pressure_solver_, pressure_matrix_,
