@@ -294,13 +294,15 @@ void FluidSolver::correct(Real alpha_p, IterationReport& report) {
                      state_.time + momentum_.time.dt, prediction_.flux);
   }
   if (porous_jump_) porous_jump_->apply_to_prediction(geom_, state_.flux, prediction_);
-  const PressureInputs in{m,
-                          geom_,
-                          pattern_,
-                          state_.boundary,
-                          *grad_p_op_,
-                          bcs_.pressure_is_floating(),
-                          params_.non_orthogonal_correctors};
+  // Auto correctors stay off with a porous jump: the deferred T_f term takes the cell gradients
+  // of p', which do not see the p' jump at the zone (added below), and the plug flow through a
+  // Darcy jump on split triangles then diverges (docs/validation/fluid.md, triangle Poiseuille).
+  const int non_orth =
+      porous_jump_ && params_.non_orthogonal_correctors < 0
+          ? 0
+          : effective_non_orthogonal_correctors(params_, geom_.max_non_orthogonality);
+  const PressureInputs in{
+      m, geom_, pattern_, state_.boundary, *grad_p_op_, bcs_.pressure_is_floating(), non_orth};
   const PressureReport pr = correct_pressure(in, prediction_, *pressure_solver_, pressure_matrix_,
                                              p_prime_, grad_p_prime_);
   report.continuity = std::max(report.continuity, pr.continuity);
