@@ -112,6 +112,12 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
                      std::to_string(mesh.n_boundary_faces()) + " boundary faces");
   }
   const int p = options.degree;
+  const int pg = options.gradient_degree != 0 ? options.gradient_degree : p;
+  if (pg < p || pg > 3) {
+    throw InputError("fluid MLS reconstruction: gradient degree " +
+                     std::to_string(options.gradient_degree) + " is outside " + std::to_string(p) +
+                     "..3 (0 = degree)");
+  }
   const Index ni = mesh.n_internal_faces();
   quad_ = mesh::face_quadrature(mesh, p);
   for (Index f = ni; f < mesh.n_faces(); ++f) {
@@ -141,6 +147,7 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
   mls::StencilOptions so;
   so.dim = dim_;
   so.degree = p;
+  so.complete_ties = options.complete_ties;
 
   // Node moments: cells by quadrature, extra points are point values (1, 0, ...).
   const int m = mls::basis_size(dim_, p);
@@ -166,12 +173,24 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
   std::iota(self.begin(), self.end(), 0);
   cell_op_ = mls::build_operator(builder, cell_st, centroids, centroids, self, oo, node_moments);
 
-  // Gradients at Gauss points: stencil and kernel centred at x_G.
+  // Gradients at Gauss points: stencil and kernel centred at x_G, degree pg.
   const Index ng = n_gauss();
   std::vector<std::uint8_t> gnear(static_cast<std::size_t>(ng), 0);
   for (Index f = 0; f < mesh.n_faces(); ++f) {
     const bool nb = near[mesh.owner(f)] || (f < ni && near[mesh.neighbour(f)]);
     for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) gnear[q] = nb ? 1 : 0;
+  }
+  if (pg != p) {
+    so.degree = pg;
+    oo.shape.degree = pg;
+    if (options.averaged_basis) {
+      const int mg = mls::basis_size(dim_, pg);
+      node_moments = cell_central_moments(mesh, pg);
+      node_moments.resize(static_cast<std::size_t>(builder.n_total()) * mg, 0.0);
+      for (Index e = 0; e < n_extra(); ++e) {
+        node_moments[static_cast<std::size_t>(n_cells_ + e) * mg] = 1.0;
+      }
+    }
   }
   const mls::Stencils gauss_st = builder.build(quad_.points, so, gnear);
   std::vector<Index> gself(static_cast<std::size_t>(ng));
@@ -190,6 +209,7 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
   for (Index e = 0; e < n_extra(); ++e) boundary_column_[extra_gauss_[e]] = n_cells_ + e;
   for (Index f = 0; f < mesh.n_faces() && options.gradient_damping > 0.0; ++f) {
     if (f >= ni && dirichlet[static_cast<std::size_t>(f - ni)] == 0) continue;
+    if (f < ni && options.damping_walls_only) continue;
     const Vec3 nrm = mesh.face_area_vector(f).normalized();
     const Vec3& xp = mesh.cell_centroid(mesh.owner(f));
     const Vec3& xn = f < ni ? mesh.cell_centroid(mesh.neighbour(f)) : mesh.face_centroid(f);

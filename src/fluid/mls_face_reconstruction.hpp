@@ -10,7 +10,18 @@
 // reconstruction k-exact: cell averages of any polynomial of degree <= p give back that
 // polynomial at every Gauss point.
 // Gradients at Gauss points (§1.10, option A): direct MLS gradient with the kernel centred at
-// x_G and the k nearest centroids of x_G as stencil (continuous across the face), optionally
+// x_G and the k nearest centroids of x_G as stencil (continuous across the face), of degree
+// gradient_degree (default p). Why the option: the gradient of a degree-p fit is O(h^p) at x_G;
+// on a face-symmetric stencil the two-point face quadrature cancels the odd terms, so the
+// face-mean normal gradient is O(h^(p+1)) for odd p but stays O(h^p) for even p (the cubic
+// terms x_n^3, x_n x_t^2 survive). Measured on uniform quads (MlsViscousOrder in
+// tests/verification/fluid/test_cavity.cpp, n = 20 -> 80): degree 2: face flux and discrete
+// Laplacian truncation error O(h^2), which caps the p = 2 Kovasznay velocity at order 2;
+// degree 3: flux O(h^4), Laplacian O(h^4) with complete_ties (O(h^2) without: 25 nodes split
+// a mirror pair of the Gauss-point stencil). Not the default: with gradient_degree = 3 the p = 2
+// Kovasznay run converges to a wrong solution on nx = 48 (as p = 3 fails on 48 and 72;
+// docs/validation/fluid.md, "Known limits"). complete_ties: every stencil takes the whole shell
+// of nodes tied with the k-th nearest (mls/stencil.hpp). Optionally
 // (gradient_damping = eta > 0) plus the jump (alpha-damping) term of option B (Nishikawa 2010,
 // method.md §1.10):
 //   (grad u)_G = (grad u)_MLS(x_G) + eta [u_R(x_G) - u_L(x_G)] / ((x_N - x_P) . n) n
@@ -53,11 +64,14 @@
 namespace frazil::fluid {
 
 struct MlsReconstructionOptions {
-  int degree = 2;                // p = 1..3
-  mls::KernelParams kernel{};    // exponential, k_m = 2, kappa = 3 (method.md §1.3)
-  bool averaged_basis = true;    // k-exact form of §1.7 (false: point values at centroids)
-  bool full_derivatives = true;  // full (true) or diffuse MLS derivatives (§1.4)
-  Real gradient_damping = 0.0;   // eta of the jump term of gradient() (Nishikawa's alpha: 4/3)
+  int degree = 2;                   // p = 1..3
+  mls::KernelParams kernel{};       // exponential, k_m = 2, kappa = 3 (method.md §1.3)
+  bool averaged_basis = true;       // k-exact form of §1.7 (false: point values at centroids)
+  bool full_derivatives = true;     // full (true) or diffuse MLS derivatives (§1.4)
+  Real gradient_damping = 0.0;      // eta of the jump term of gradient() (Nishikawa's alpha: 4/3)
+  int gradient_degree = 0;          // MLS degree of the Gauss-point gradients (p..3), 0 = p
+  bool complete_ties = false;       // stencils take the whole shell of tied nodes (mls/stencil.hpp)
+  bool damping_walls_only = false;  // jump term on Dirichlet boundary faces only
 };
 
 // Central moments <(x - x_c)^a>_c of every cell for |a| <= degree, ordered like the MLS basis
@@ -115,7 +129,7 @@ class MlsFaceReconstruction {
   mesh::FaceQuadrature quad_;
   std::vector<Index> extra_gauss_, extra_face_;
   std::vector<Vec3> extra_points_;
-  std::vector<Real> moments_;  // cell_central_moments
+  std::vector<Real> moments_;  // cell_central_moments of degree p
   mls::MlsOperator cell_op_;   // rows = cells: derivatives up to order p at the centroids
   mls::MlsOperator gauss_op_;  // rows = Gauss points: value and gradient at x_G
   Rows left_, right_;

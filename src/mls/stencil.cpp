@@ -45,16 +45,26 @@ StencilBuilder::StencilBuilder(int dim, std::span<const Vec3> nodes,
       extra_index_(dim, extra_points) {}
 
 void StencilBuilder::query(const Vec3& q, Index k, Real extra_radius_factor,
-                           std::vector<Index>& out) const {
+                           std::vector<Index>& out, bool complete_ties) const {
   k = std::min(k, n_nodes());
   out.resize(static_cast<std::size_t>(k));
   thread_local std::vector<Real> dist2;
   if (dist2.size() < out.size()) dist2.resize(out.size());
   const Index found = node_index_.knn(q, k, out.data(), dist2.data());
   out.resize(static_cast<std::size_t>(found));
+  Real r2 = found > 0 ? dist2[found - 1] : 0.0;
+  if (complete_ties && found > 0 && found < n_nodes()) {
+    // The whole shell of nodes tied with the k-th: a radius search, closest first.
+    const Real r = std::sqrt(r2) * (1.0 + kTieTolerance);
+    thread_local std::vector<Index> shell;
+    node_index_.within(q, r, shell);
+    if (shell.size() > out.size()) out.assign(shell.begin(), shell.end());
+    const Vec3 d = nodes_[out.back()] - q;
+    r2 = dim_ == 2 ? d.head<2>().squaredNorm() : d.squaredNorm();
+  }
   if (n_extra() == 0 || found == 0 || extra_radius_factor <= 0.0) return;
   thread_local std::vector<Index> extra;
-  const Real radius = extra_radius_factor * std::sqrt(dist2[found - 1]);
+  const Real radius = extra_radius_factor * std::sqrt(r2);
   extra_index_.within(q, radius, extra);
   for (Index e : extra) out.push_back(n_nodes() + e);
 }
@@ -88,7 +98,8 @@ Stencils StencilBuilder::build(std::span<const Vec3> owners, const StencilOption
     std::vector<Index> row;
     for (Index i = lo; i < hi; ++i) {
       const bool boundary = !near_boundary.empty() && near_boundary[i] != 0;
-      query(owners[i], boundary ? k_boundary : k, options.extra_radius_factor, row);
+      query(owners[i], boundary ? k_boundary : k, options.extra_radius_factor, row,
+            options.complete_ties);
       st.offsets[i + 1] = static_cast<Index>(row.size());
       local.insert(local.end(), row.begin(), row.end());
     }

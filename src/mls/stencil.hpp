@@ -4,6 +4,10 @@
 //
 //   k = 9, 16, 25 (2D) and 15, 30, 56 (3D) for p = 1, 2, 3 (2.5–3.75 × m), or set;
 //   k × 1.5 for owners the caller flags as near a boundary (one-sided stencils need it);
+//   optionally (complete_ties) grown to the whole shell of nodes tied with the k-th nearest
+//   (|x_j − q| ≤ (1 + kTieTolerance) r_k): on uniform quads the 16 nearest of a centroid
+//   are 13 nodes plus 3 of the 8 at distance √5 h, picked by the kd-tree's order, so the
+//   stencil is asymmetric; with the whole shell it is the symmetric 21-node set;
 //   plus "extra" points (boundary face centroids / Gauss points carrying Dirichlet
 //   boundary values) that lie within extra_radius_factor × the stencil radius.
 //
@@ -37,7 +41,11 @@ struct StencilOptions {
   Index k = 0;                     // nodes per stencil, 0 = default_stencil_size(dim, degree)
   Real boundary_factor = 1.5;      // k multiplier for owners flagged near_boundary, ≥ 1
   Real extra_radius_factor = 1.0;  // extra points within this × stencil radius join, ≥ 0
+  bool complete_ties = false;      // add every node tied with the k-th nearest (see above)
 };
+
+// Relative distance tolerance under which two nodes count as tied (complete_ties).
+inline constexpr Real kTieTolerance = 1e-9;
 
 // Throws InputError naming the offending field.
 void validate(const StencilOptions& options);
@@ -65,9 +73,11 @@ class StencilBuilder {
   Stencils build(std::span<const Vec3> owners, const StencilOptions& options,
                  std::span<const std::uint8_t> near_boundary = {}) const;
 
-  // One stencil: the min(k, n_nodes) nearest nodes of q, closest first, then the extra
-  // points within extra_radius_factor × (distance of the farthest of them).
-  void query(const Vec3& q, Index k, Real extra_radius_factor, std::vector<Index>& out) const;
+  // One stencil: the min(k, n_nodes) nearest nodes of q, closest first (with complete_ties:
+  // plus all nodes within (1 + kTieTolerance) × the k-th distance), then the extra points
+  // within extra_radius_factor × (distance of the farthest of them).
+  void query(const Vec3& q, Index k, Real extra_radius_factor, std::vector<Index>& out,
+             bool complete_ties = false) const;
 
   int dim() const { return dim_; }
   Index n_nodes() const { return static_cast<Index>(nodes_.size()); }

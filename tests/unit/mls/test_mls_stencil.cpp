@@ -1,6 +1,7 @@
 // Stencils of method.md §1.6: kd-tree k-NN against brute force, the default sizes,
 // the +50 % boundary enlargement, extra (boundary) points joining by radius with ids
-// after the nodes, CSR layout, and errors on bad input.
+// after the nodes, CSR layout, the whole shell of tied nodes (complete_ties), and errors on
+// bad input.
 
 #include <gtest/gtest.h>
 
@@ -94,6 +95,58 @@ TEST(MlsStencil, ExtraPointsJoinWithinTheStencilRadius) {
     }
     if (cloud[i].y() > 0.2) {
       EXPECT_EQ(n_extra, 0) << "cell " << i;
+    }
+  }
+}
+
+// Uniform grid, p = 2 (k = 16): the 16 nearest of an interior centre are the 13 nodes within
+// 2h plus 3 of the 8 tied at √5 h, so the plain stencil is not mirror-symmetric; with
+// complete_ties it holds all 21 nodes within √5 h and is symmetric under x -> −x, y -> −y
+// and x <-> y about the owner. Near the corner (boundary factor 1.5, k = 24) the shell is
+// completed the same way: every node within the farthest distance is in the stencil.
+TEST(MlsStencil, CompleteTiesTakesTheWholeShell) {
+  const int n = 12;
+  const Real h = 1.0 / n;
+  const auto cloud = testing::make_cloud(2, CloudKind::structured, n);
+  StencilBuilder builder(2, cloud);
+  std::vector<std::uint8_t> flag(cloud.size(), 0);
+  flag[0] = 1;
+  auto id_at = [&](const Vec3& x) -> Index {
+    for (std::size_t j = 0; j < cloud.size(); ++j) {
+      if ((cloud[j] - x).norm() < 1e-9) return static_cast<Index>(j);
+    }
+    return kInvalidIndex;
+  };
+  for (const bool ties : {false, true}) {
+    StencilOptions so;
+    so.degree = 2;
+    so.complete_ties = ties;
+    const Stencils st = builder.build(cloud, so, flag);
+    const Index owner = id_at(Vec3(6.5 * h, 5.5 * h, 0.0));
+    ASSERT_NE(owner, kInvalidIndex);
+    const auto row = st[owner];
+    EXPECT_EQ(row.size(), ties ? 21u : 16u);
+    EXPECT_EQ(row[0], owner);
+    bool symmetric = true;
+    for (const Index id : row) {
+      const Vec3 r = cloud[id] - cloud[owner];
+      for (const Vec3& image :
+           {Vec3(-r.x(), r.y(), 0.0), Vec3(r.x(), -r.y(), 0.0), Vec3(r.y(), r.x(), 0.0)}) {
+        const Index j = id_at(cloud[owner] + image);
+        symmetric = symmetric && std::find(row.begin(), row.end(), j) != row.end();
+      }
+    }
+    EXPECT_EQ(symmetric, ties);
+    // Corner owner: nothing within the stencil radius is left out when ties are completed.
+    const auto corner = st[0];
+    Real radius = 0.0;
+    for (const Index id : corner) radius = std::max(radius, (cloud[id] - cloud[0]).norm());
+    Index inside = 0;
+    for (const Vec3& x : cloud) inside += (x - cloud[0]).norm() <= radius * (1 + 1e-12) ? 1 : 0;
+    if (ties) {
+      EXPECT_EQ(static_cast<Index>(corner.size()), inside);
+    } else {
+      EXPECT_EQ(corner.size(), 24u);
     }
   }
 }

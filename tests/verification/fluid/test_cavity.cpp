@@ -9,13 +9,17 @@
 // CavityTable.DISABLED_Print (see there for the command and the environment variables).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <numbers>
 #include <string>
+#include <vector>
 
 #include "cavity_run.hpp"
 #include "fluid/mls_face_reconstruction.hpp"
+#include "kovasznay_run.hpp"
 
 namespace frazil::fluid {
 namespace {
@@ -162,6 +166,145 @@ TEST(CavityWallGradient, JumpTermCouplesTheWallCell) {
     } else {
       EXPECT_GE(min_wall_weight, 1.0);
     }
+  }
+}
+
+// Order of the viscous Gauss-point gradient operator alone (no solver), uniform quads on the
+// unit square, all boundaries Dirichlet, smooth f = sin(1.3 pi x + 0.2) cos(0.9 pi y + 0.4):
+// exact cell averages in, errors measured on faces and cells at least 0.2 from the boundary.
+// e_grad: max |(grad u)_G - grad f(x_G)|; e_flux: max over faces of the face-mean normal
+// gradient sum_G w_G (grad u)_G . n minus the exact face mean; e_lap: RMS over cells of the
+// discrete Laplacian (1/V) sum_f |S_f| flux_f minus the exact cell average of lap f (the
+// truncation error of the viscous term). Returns {e_grad, e_flux, e_lap}.
+struct ViscousErrors {
+  double grad, flux, lap;
+};
+ViscousErrors viscous_errors(Index n, const MlsReconstructionOptions& mo) {
+  const mesh::Mesh m = mesh::make_channel_2d({1.0, 1.0, n, n, 1.0, false, std::nullopt});
+  const std::vector<unsigned char> all_dirichlet(static_cast<std::size_t>(m.n_boundary_faces()), 1);
+  const double a = 1.3 * std::numbers::pi, b = 0.9 * std::numbers::pi;
+  auto f = [&](const Vec3& x) { return std::sin(a * x.x() + 0.2) * std::cos(b * x.y() + 0.4); };
+  auto grad_f = [&](const Vec3& x) {
+    return Vec3(a * std::cos(a * x.x() + 0.2) * std::cos(b * x.y() + 0.4),
+                -b * std::sin(a * x.x() + 0.2) * std::sin(b * x.y() + 0.4), 0.0);
+  };
+  // 4-point Gauss-Legendre on [-1/2, 1/2].
+  const double gx[4] = {-0.4305681557970263, -0.1699905217924281, 0.1699905217924281,
+                        0.4305681557970263};
+  const double gw[4] = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
+                        0.1739274225687269};
+  const double h = 1.0 / n;
+  const MlsFaceReconstruction rec(m, mo, all_dirichlet);
+  std::vector<Real> field(static_cast<std::size_t>(rec.n_columns()));
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    const Vec3& xc = m.cell_centroid(c);
+    double s = 0.0;
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) s += gw[i] * gw[j] * f(xc + Vec3(gx[i] * h, gx[j] * h, 0.0));
+    }
+    field[c] = s;
+  }
+  for (Index e = 0; e < rec.n_extra(); ++e) field[m.n_cells() + e] = f(rec.extra_point(e));
+  auto inside = [](const Vec3& x) {
+    return x.x() > 0.2 && x.x() < 0.8 && x.y() > 0.2 && x.y() < 0.8;
+  };
+  const auto& qd = rec.quadrature();
+  ViscousErrors e{0.0, 0.0, 0.0};
+  std::vector<double> div(static_cast<std::size_t>(m.n_cells()), 0.0);
+  for (Index fc = 0; fc < m.n_internal_faces(); ++fc) {
+    const Vec3 nrm = m.face_area_vector(fc).normalized();
+    double flux = 0.0;
+    for (Index q = qd.offset[fc]; q < qd.offset[fc + 1]; ++q) {
+      const Vec3 g = rec.gradient(q, field);
+      flux += qd.weights[q] * g.dot(nrm);
+      if (inside(qd.points[q])) e.grad = std::max(e.grad, (g - grad_f(qd.points[q])).norm());
+    }
+    const auto fp = m.face_points(fc);
+    const Vec3& p0 = m.points()[fp[0]];
+    const Vec3& p1 = m.points()[fp[1]];
+    double exact = 0.0;
+    for (int i = 0; i < 4; ++i)
+      exact += gw[i] * grad_f(0.5 * (p0 + p1) + gx[i] * (p1 - p0)).dot(nrm);
+    if (inside(m.face_centroid(fc))) e.flux = std::max(e.flux, std::abs(flux - exact));
+    div[m.owner(fc)] += m.face_area(fc) * flux;
+    div[m.neighbour(fc)] -= m.face_area(fc) * flux;
+  }
+  double sum = 0.0;
+  int count = 0;
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    if (!inside(m.cell_centroid(c))) continue;
+    const Vec3& xc = m.cell_centroid(c);
+    double lap = 0.0;  // exact average of lap f = -(a^2 + b^2) f
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) lap += gw[i] * gw[j] * f(xc + Vec3(gx[i] * h, gx[j] * h, 0.0));
+    }
+    lap *= -(a * a + b * b);
+    const double d = div[c] / m.cell_volume(c) - lap;
+    sum += d * d;
+    ++count;
+  }
+  e.lap = std::sqrt(sum / count);
+  return e;
+}
+
+// Prints the operator-alone orders of docs/validation/fluid.md ("Known limits", p = 2):
+//   OMP_NUM_THREADS=1 build/<dir>/tests/verification/fluid/test_fluid_verification
+//       --gtest_filter='MlsViscousOrder.DISABLED_Print' --gtest_also_run_disabled_tests
+TEST(MlsViscousOrder, DISABLED_Print) {
+  struct Variant {
+    int degree, gradient_degree;
+    bool ties;
+  };
+  for (const Variant v : {Variant{2, 2, false}, Variant{2, 2, true}, Variant{2, 3, false},
+                          Variant{2, 3, true}, Variant{3, 3, false}, Variant{3, 3, true}}) {
+    MlsReconstructionOptions mo;
+    mo.degree = v.degree;
+    mo.gradient_degree = v.gradient_degree;
+    mo.complete_ties = v.ties;
+    ViscousErrors prev{};
+    for (const Index n : {10, 20, 40, 80}) {
+      const ViscousErrors e = viscous_errors(n, mo);
+      std::printf("p %d grad degree %d ties %d n %3d: grad %.3e flux %.3e lap %.3e", v.degree,
+                  v.gradient_degree, v.ties ? 1 : 0, n, e.grad, e.flux, e.lap);
+      if (n > 10) {
+        std::printf("  orders %.2f %.2f %.2f", std::log2(prev.grad / e.grad),
+                    std::log2(prev.flux / e.flux), std::log2(prev.lap / e.lap));
+      }
+      std::printf("\n");
+      prev = e;
+    }
+  }
+}
+
+// Kovasznay MLS errors on a chosen mesh list (the finer-mesh rows of docs/validation/fluid.md,
+// "Known limits"); KOVASZNAY_ORDER (default 2) and KOVASZNAY_NX (comma list, default
+// 9,12,18,24,36):
+//   KOVASZNAY_ORDER=2 KOVASZNAY_NX=18,24,36,48,72 OMP_NUM_THREADS=1   (one command line)
+//     build/<dir>/tests/verification/fluid/test_fluid_verification
+//     --gtest_filter='KovasznayMlsTable.DISABLED_Print' --gtest_also_run_disabled_tests
+TEST(KovasznayMlsTable, DISABLED_Print) {
+  const char* o = std::getenv("KOVASZNAY_ORDER");
+  const int order = o != nullptr ? std::atoi(o) : 2;
+  const char* list = std::getenv("KOVASZNAY_NX");
+  std::string nxs = list != nullptr ? list : "9,12,18,24,36";
+  testing::KovasznayErrors prev{};
+  bool first = true;
+  for (std::size_t pos = 0; pos < nxs.size();) {
+    const std::size_t end = std::min(nxs.find(',', pos), nxs.size());
+    const Index nx = std::atoi(nxs.substr(pos, end - pos).c_str());
+    pos = end + 1;
+    const testing::KovasznayErrors e = testing::run_kovasznay(nx, false, order);
+    std::printf("kovasznay p=%d nx=%d L2 u=%.3e v=%.3e p=%.3e (%d it, converged %d)", order, nx,
+                e.u, e.v, e.p, e.iterations, e.converged ? 1 : 0);
+    if (!first) {
+      const double r = std::log(prev.h / e.h);
+      std::printf("  pairwise u %.2f v %.2f p %.2f", std::log(prev.u / e.u) / r,
+                  std::log(prev.v / e.v) / r, std::log(prev.p / e.p) / r);
+    }
+    std::printf("\n");
+    std::fflush(stdout);
+    prev = e;
+    first = false;
   }
 }
 
