@@ -101,6 +101,9 @@ testing::CavitySetup order2_simplec(Index n, double re) {
 // gradient_damping = 4/3) this test passes (0.0048 / 0.0091, 212 iterations), but the solver
 // does not set it yet: it lowers the Kovasznay MLS fitted orders below their gates (the cavity
 // section of docs/validation/fluid.md has the numbers).
+// For p = 2 the jump of the degree-2 side values is O(h^2) in the gradient (MlsViscousOrder),
+// so no eta keeps order 3; the degree-3 Gauss-point gradient (gradient_degree = 3, viscous
+// operator O(h^4)) couples the wall even less (32^2, no damping: max|du| 0.0754).
 TEST(CavityRe100, DISABLED_Order2Quads64MatchesGhia) {
   const testing::CavityResult r = testing::run_cavity(order2_simplec(64, 100.0));
   print("cavity Re=100 64^2 order 2 SIMPLEC", r);
@@ -245,6 +248,24 @@ ViscousErrors viscous_errors(Index n, const MlsReconstructionOptions& mo) {
   }
   e.lap = std::sqrt(sum / count);
   return e;
+}
+
+// The viscous operator alone (see viscous_errors): the degree-2 Gauss-point gradient leaves the
+// discrete Laplacian with an O(h^2) truncation error on uniform quads (the cap of the p = 2
+// velocity order, docs/validation/fluid.md "Known limits"); the cubic gradient on tie-complete
+// stencils makes it O(h^4). Orders from n = 20 -> 40 (measured 1.99 and 3.98).
+TEST(MlsViscousOrder, QuadraticGradientCapsTheLaplacianAtSecondOrder) {
+  MlsReconstructionOptions mo;
+  mo.degree = 2;
+  const double quadratic = std::log2(viscous_errors(20, mo).lap / viscous_errors(40, mo).lap);
+  mo.gradient_degree = 3;
+  mo.complete_ties = true;
+  const double cubic = std::log2(viscous_errors(20, mo).lap / viscous_errors(40, mo).lap);
+  std::printf("discrete Laplacian truncation order: degree-2 gradient %.2f, degree-3 %.2f\n",
+              quadratic, cubic);
+  EXPECT_LT(quadratic, 2.3);
+  EXPECT_GT(quadratic, 1.7);
+  EXPECT_GT(cubic, 3.7);
 }
 
 // Prints the operator-alone orders of docs/validation/fluid.md ("Known limits", p = 2):
