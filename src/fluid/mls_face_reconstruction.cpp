@@ -229,24 +229,49 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
   std::vector<Index> touched;
   for (Index f = 0; f < mesh.n_faces(); ++f) {
     for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
-      append_side_row(mesh, mesh.owner(f), quad_.points[q], left_, dense, marked, touched);
+      append_side_row(mesh, cell_op_, moments_, p, mesh.owner(f), quad_.points[q], left_, dense,
+                      marked, touched);
       if (f < ni) {
-        append_side_row(mesh, mesh.neighbour(f), quad_.points[q], right_, dense, marked, touched);
+        append_side_row(mesh, cell_op_, moments_, p, mesh.neighbour(f), quad_.points[q], right_,
+                        dense, marked, touched);
       } else {
         right_.offset.push_back(static_cast<Index>(right_.column.size()));
       }
     }
   }
+  if (pg != p && options.gradient_damping > 0.0) {
+    jump_high_ = true;
+    so.degree = pg;
+    oo.shape.degree = pg;
+    oo.shape.max_derivative = pg;
+    moments_high_ = cell_central_moments(mesh, pg);
+    const mls::Stencils high_st = builder.build(centroids, so, near);
+    cell_op_high_ =
+        mls::build_operator(builder, high_st, centroids, centroids, self, oo, node_moments);
+    for (Index f = 0; f < mesh.n_faces(); ++f) {
+      for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
+        append_side_row(mesh, cell_op_high_, moments_high_, pg, mesh.owner(f), quad_.points[q],
+                        jump_left_, dense, marked, touched);
+        if (f < ni) {
+          append_side_row(mesh, cell_op_high_, moments_high_, pg, mesh.neighbour(f),
+                          quad_.points[q], jump_right_, dense, marked, touched);
+        } else {
+          jump_right_.offset.push_back(static_cast<Index>(jump_right_.column.size()));
+        }
+      }
+    }
+  }
 }
 
-void MlsFaceReconstruction::append_side_row(const mesh::Mesh& mesh, Index cell, const Vec3& x,
-                                            Rows& rows, std::vector<Real>& dense,
+void MlsFaceReconstruction::append_side_row(const mesh::Mesh& mesh, const mls::MlsOperator& op,
+                                            const std::vector<Real>& moments, int degree,
+                                            Index cell, const Vec3& x, Rows& rows,
+                                            std::vector<Real>& dense,
                                             std::vector<std::uint8_t>& marked,
                                             std::vector<Index>& touched) const {
-  const int p = options_.degree;
-  const int m = mls::basis_size(dim_, p);
+  const int m = mls::basis_size(dim_, degree);
   const Vec3 r = x - mesh.cell_centroid(cell);
-  const Real* mu = moments_.data() + static_cast<std::size_t>(cell) * m;
+  const Real* mu = moments.data() + static_cast<std::size_t>(cell) * m;
   std::array<Real, mls::kMaxBasisSize> taylor{};
   for (int c = 1; c < m; ++c) taylor[c] = (monomial(dim_, c, r) - mu[c]) / factorial_of(dim_, c);
   touched.clear();
@@ -258,11 +283,11 @@ void MlsFaceReconstruction::append_side_row(const mesh::Mesh& mesh, Index cell, 
     dense[col] += v;
   };
   add(cell, 1.0);
-  const auto off = cell_op_.offsets();
+  const auto off = op.offsets();
   for (Index nz = off[cell]; nz < off[cell + 1]; ++nz) {
     Real v = 0.0;
-    for (int c = 1; c < m; ++c) v += cell_op_.coefficient(nz, c) * taylor[c];
-    add(cell_op_.column(nz), v);
+    for (int c = 1; c < m; ++c) v += op.coefficient(nz, c) * taylor[c];
+    add(op.column(nz), v);
   }
   std::sort(touched.begin(), touched.end());
   for (const Index col : touched) {
@@ -278,8 +303,10 @@ Vec3 MlsFaceReconstruction::gradient(Index q, std::span<const Real> field) const
   Vec3 g = mls_gradient(q, field);
   if (damping_[q].isZero()) return g;
   const Index b = boundary_column_[q];
-  const Real right = b != kInvalidIndex ? field[b] : value_right(q, field);
-  return g + (right - value_left(q, field)) * damping_[q];
+  const Rows& lr = jump_high_ ? jump_left_ : left_;
+  const Rows& rr = jump_high_ ? jump_right_ : right_;
+  const Real right = b != kInvalidIndex ? field[b] : dot(rr, q, field);
+  return g + (right - dot(lr, q, field)) * damping_[q];
 }
 
 Vec3 MlsFaceReconstruction::mls_gradient(Index q, std::span<const Real> field) const {

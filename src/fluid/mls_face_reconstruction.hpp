@@ -18,9 +18,13 @@
 // tests/verification/fluid/test_cavity.cpp, n = 20 -> 80): degree 2: face flux and discrete
 // Laplacian truncation error O(h^2), which caps the p = 2 Kovasznay velocity at order 2;
 // degree 3: flux O(h^4), Laplacian O(h^4) with complete_ties (O(h^2) without: 25 nodes split
-// a mirror pair of the Gauss-point stencil). Not the default: with gradient_degree = 3 the p = 2
-// Kovasznay run converges to a wrong solution on nx = 48 (as p = 3 fails on 48 and 72;
-// docs/validation/fluid.md, "Known limits"). complete_ties: every stencil takes the whole shell
+// a mirror pair of the Gauss-point stencil). With gradient_degree > p the jump term below uses
+// side reconstructions of that degree (O(h^(pg+1)) jump): with degree-p values the jump is
+// O(h^p) in the gradient, O(h^2) for p = 2, whatever eta. Measured for p = 2 (gradient_degree
+// 3, complete_ties, eta = 4/3 on all faces; docs/validation/fluid.md "Known limits"): Kovasznay
+// velocity orders 3.0-3.7 up to nx = 48 and the Re = 100 cavity on 64^2 within 0.01 of Ghia.
+// Not the solver default yet (FluidParams does not pass these options; the Re = 1000 cavity
+// and the 3D tests were not rerun with them). complete_ties: every stencil takes the whole shell
 // of nodes tied with the k-th nearest (mls/stencil.hpp). Optionally
 // (gradient_damping = eta > 0) plus the jump (alpha-damping) term of option B (Nishikawa 2010,
 // method.md §1.10):
@@ -119,8 +123,9 @@ class MlsFaceReconstruction {
     for (Index k = r.offset[q]; k < r.offset[q + 1]; ++k) s += r.coeff[k] * field[r.column[k]];
     return s;
   }
-  void append_side_row(const mesh::Mesh& mesh, Index cell, const Vec3& x, Rows& rows,
-                       std::vector<Real>& dense, std::vector<std::uint8_t>& marked,
+  void append_side_row(const mesh::Mesh& mesh, const mls::MlsOperator& op,
+                       const std::vector<Real>& moments, int degree, Index cell, const Vec3& x,
+                       Rows& rows, std::vector<Real>& dense, std::vector<std::uint8_t>& marked,
                        std::vector<Index>& touched) const;
 
   MlsReconstructionOptions options_;
@@ -133,6 +138,12 @@ class MlsFaceReconstruction {
   mls::MlsOperator cell_op_;   // rows = cells: derivatives up to order p at the centroids
   mls::MlsOperator gauss_op_;  // rows = Gauss points: value and gradient at x_G
   Rows left_, right_;
+  // Jump term from degree-gradient_degree side reconstructions (only when that degree > p
+  // and gradient_damping > 0): O(h^(pg+1)) jump, so the damping keeps the cubic gradient's order.
+  bool jump_high_ = false;
+  mls::MlsOperator cell_op_high_;
+  std::vector<Real> moments_high_;
+  Rows jump_left_, jump_right_;
   // Per Gauss point: eta n / d of the jump term (zero on boundary faces without a Dirichlet
   // node) and the Dirichlet column of the point (kInvalidIndex: internal face or none).
   std::vector<Vec3> damping_;

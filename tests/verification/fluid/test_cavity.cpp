@@ -253,7 +253,8 @@ ViscousErrors viscous_errors(Index n, const MlsReconstructionOptions& mo) {
 // The viscous operator alone (see viscous_errors): the degree-2 Gauss-point gradient leaves the
 // discrete Laplacian with an O(h^2) truncation error on uniform quads (the cap of the p = 2
 // velocity order, docs/validation/fluid.md "Known limits"); the cubic gradient on tie-complete
-// stencils makes it O(h^4). Orders from n = 20 -> 40 (measured 1.99 and 3.98).
+// stencils makes it O(h^4), also with the jump term (eta = 4/3), whose side values then have
+// degree 3. Orders from n = 20 -> 40 (measured 1.99, 3.98 and 3.97).
 TEST(MlsViscousOrder, QuadraticGradientCapsTheLaplacianAtSecondOrder) {
   MlsReconstructionOptions mo;
   mo.degree = 2;
@@ -261,11 +262,17 @@ TEST(MlsViscousOrder, QuadraticGradientCapsTheLaplacianAtSecondOrder) {
   mo.gradient_degree = 3;
   mo.complete_ties = true;
   const double cubic = std::log2(viscous_errors(20, mo).lap / viscous_errors(40, mo).lap);
-  std::printf("discrete Laplacian truncation order: degree-2 gradient %.2f, degree-3 %.2f\n",
-              quadratic, cubic);
+  // The jump term from the degree-3 side reconstructions keeps it (from degree-2 ones: 1.98).
+  mo.gradient_damping = 4.0 / 3.0;
+  const double damped = std::log2(viscous_errors(20, mo).lap / viscous_errors(40, mo).lap);
+  std::printf(
+      "discrete Laplacian truncation order: degree-2 gradient %.2f, degree-3 %.2f, "
+      "degree-3 with the jump term %.2f\n",
+      quadratic, cubic, damped);
   EXPECT_LT(quadratic, 2.3);
   EXPECT_GT(quadratic, 1.7);
   EXPECT_GT(cubic, 3.7);
+  EXPECT_GT(damped, 3.7);
 }
 
 // Prints the operator-alone orders of docs/validation/fluid.md ("Known limits", p = 2):
