@@ -112,6 +112,12 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
                      std::to_string(mesh.n_boundary_faces()) + " boundary faces");
   }
   const int p = options.degree;
+  const int pg = options.gradient_degree != 0 ? options.gradient_degree : p;
+  if (pg < p || pg > 3) {
+    throw InputError("fluid MLS reconstruction: gradient degree " +
+                     std::to_string(options.gradient_degree) + " is outside " + std::to_string(p) +
+                     "..3 (0 = degree)");
+  }
   const Index ni = mesh.n_internal_faces();
   quad_ = mesh::face_quadrature(mesh, p);
   for (Index f = ni; f < mesh.n_faces(); ++f) {
@@ -141,6 +147,7 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
   mls::StencilOptions so;
   so.dim = dim_;
   so.degree = p;
+  so.complete_ties = options.complete_ties;
 
   // Node moments: cells by quadrature, extra points are point values (1, 0, ...).
   const int m = mls::basis_size(dim_, p);
@@ -166,12 +173,24 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
   std::iota(self.begin(), self.end(), 0);
   cell_op_ = mls::build_operator(builder, cell_st, centroids, centroids, self, oo, node_moments);
 
-  // Gradients at Gauss points: stencil and kernel centred at x_G.
+  // Gradients at Gauss points: stencil and kernel centred at x_G, degree pg.
   const Index ng = n_gauss();
   std::vector<std::uint8_t> gnear(static_cast<std::size_t>(ng), 0);
   for (Index f = 0; f < mesh.n_faces(); ++f) {
     const bool nb = near[mesh.owner(f)] || (f < ni && near[mesh.neighbour(f)]);
     for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) gnear[q] = nb ? 1 : 0;
+  }
+  if (pg != p) {
+    so.degree = pg;
+    oo.shape.degree = pg;
+    if (options.averaged_basis) {
+      const int mg = mls::basis_size(dim_, pg);
+      node_moments = cell_central_moments(mesh, pg);
+      node_moments.resize(static_cast<std::size_t>(builder.n_total()) * mg, 0.0);
+      for (Index e = 0; e < n_extra(); ++e) {
+        node_moments[static_cast<std::size_t>(n_cells_ + e) * mg] = 1.0;
+      }
+    }
   }
   const mls::Stencils gauss_st = builder.build(quad_.points, so, gnear);
   std::vector<Index> gself(static_cast<std::size_t>(ng));
@@ -190,6 +209,7 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
   for (Index e = 0; e < n_extra(); ++e) boundary_column_[extra_gauss_[e]] = n_cells_ + e;
   for (Index f = 0; f < mesh.n_faces() && options.gradient_damping > 0.0; ++f) {
     if (f >= ni && dirichlet[static_cast<std::size_t>(f - ni)] == 0) continue;
+    if (f < ni && options.damping_walls_only) continue;
     const Vec3 nrm = mesh.face_area_vector(f).normalized();
     const Vec3& xp = mesh.cell_centroid(mesh.owner(f));
     const Vec3& xn = f < ni ? mesh.cell_centroid(mesh.neighbour(f)) : mesh.face_centroid(f);
@@ -209,24 +229,49 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
   std::vector<Index> touched;
   for (Index f = 0; f < mesh.n_faces(); ++f) {
     for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
-      append_side_row(mesh, mesh.owner(f), quad_.points[q], left_, dense, marked, touched);
+      append_side_row(mesh, cell_op_, moments_, p, mesh.owner(f), quad_.points[q], left_, dense,
+                      marked, touched);
       if (f < ni) {
-        append_side_row(mesh, mesh.neighbour(f), quad_.points[q], right_, dense, marked, touched);
+        append_side_row(mesh, cell_op_, moments_, p, mesh.neighbour(f), quad_.points[q], right_,
+                        dense, marked, touched);
       } else {
         right_.offset.push_back(static_cast<Index>(right_.column.size()));
       }
     }
   }
+  if (pg != p && options.gradient_damping > 0.0) {
+    jump_high_ = true;
+    so.degree = pg;
+    oo.shape.degree = pg;
+    oo.shape.max_derivative = pg;
+    moments_high_ = cell_central_moments(mesh, pg);
+    const mls::Stencils high_st = builder.build(centroids, so, near);
+    cell_op_high_ =
+        mls::build_operator(builder, high_st, centroids, centroids, self, oo, node_moments);
+    for (Index f = 0; f < mesh.n_faces(); ++f) {
+      for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
+        append_side_row(mesh, cell_op_high_, moments_high_, pg, mesh.owner(f), quad_.points[q],
+                        jump_left_, dense, marked, touched);
+        if (f < ni) {
+          append_side_row(mesh, cell_op_high_, moments_high_, pg, mesh.neighbour(f),
+                          quad_.points[q], jump_right_, dense, marked, touched);
+        } else {
+          jump_right_.offset.push_back(static_cast<Index>(jump_right_.column.size()));
+        }
+      }
+    }
+  }
 }
 
-void MlsFaceReconstruction::append_side_row(const mesh::Mesh& mesh, Index cell, const Vec3& x,
-                                            Rows& rows, std::vector<Real>& dense,
+void MlsFaceReconstruction::append_side_row(const mesh::Mesh& mesh, const mls::MlsOperator& op,
+                                            const std::vector<Real>& moments, int degree,
+                                            Index cell, const Vec3& x, Rows& rows,
+                                            std::vector<Real>& dense,
                                             std::vector<std::uint8_t>& marked,
                                             std::vector<Index>& touched) const {
-  const int p = options_.degree;
-  const int m = mls::basis_size(dim_, p);
+  const int m = mls::basis_size(dim_, degree);
   const Vec3 r = x - mesh.cell_centroid(cell);
-  const Real* mu = moments_.data() + static_cast<std::size_t>(cell) * m;
+  const Real* mu = moments.data() + static_cast<std::size_t>(cell) * m;
   std::array<Real, mls::kMaxBasisSize> taylor{};
   for (int c = 1; c < m; ++c) taylor[c] = (monomial(dim_, c, r) - mu[c]) / factorial_of(dim_, c);
   touched.clear();
@@ -238,11 +283,11 @@ void MlsFaceReconstruction::append_side_row(const mesh::Mesh& mesh, Index cell, 
     dense[col] += v;
   };
   add(cell, 1.0);
-  const auto off = cell_op_.offsets();
+  const auto off = op.offsets();
   for (Index nz = off[cell]; nz < off[cell + 1]; ++nz) {
     Real v = 0.0;
-    for (int c = 1; c < m; ++c) v += cell_op_.coefficient(nz, c) * taylor[c];
-    add(cell_op_.column(nz), v);
+    for (int c = 1; c < m; ++c) v += op.coefficient(nz, c) * taylor[c];
+    add(op.column(nz), v);
   }
   std::sort(touched.begin(), touched.end());
   for (const Index col : touched) {
@@ -258,8 +303,10 @@ Vec3 MlsFaceReconstruction::gradient(Index q, std::span<const Real> field) const
   Vec3 g = mls_gradient(q, field);
   if (damping_[q].isZero()) return g;
   const Index b = boundary_column_[q];
-  const Real right = b != kInvalidIndex ? field[b] : value_right(q, field);
-  return g + (right - value_left(q, field)) * damping_[q];
+  const Rows& lr = jump_high_ ? jump_left_ : left_;
+  const Rows& rr = jump_high_ ? jump_right_ : right_;
+  const Real right = b != kInvalidIndex ? field[b] : dot(rr, q, field);
+  return g + (right - dot(lr, q, field)) * damping_[q];
 }
 
 Vec3 MlsFaceReconstruction::mls_gradient(Index q, std::span<const Real> field) const {

@@ -10,7 +10,22 @@
 // reconstruction k-exact: cell averages of any polynomial of degree <= p give back that
 // polynomial at every Gauss point.
 // Gradients at Gauss points (§1.10, option A): direct MLS gradient with the kernel centred at
-// x_G and the k nearest centroids of x_G as stencil (continuous across the face), optionally
+// x_G and the k nearest centroids of x_G as stencil (continuous across the face), of degree
+// gradient_degree (default p). Why the option: the gradient of a degree-p fit is O(h^p) at x_G;
+// on a face-symmetric stencil the two-point face quadrature cancels the odd terms, so the
+// face-mean normal gradient is O(h^(p+1)) for odd p but stays O(h^p) for even p (the cubic
+// terms x_n^3, x_n x_t^2 survive). Measured on uniform quads (MlsViscousOrder in
+// tests/verification/fluid/test_cavity.cpp, n = 20 -> 80): degree 2: face flux and discrete
+// Laplacian truncation error O(h^2), which caps the p = 2 Kovasznay velocity at order 2;
+// degree 3: flux O(h^4), Laplacian O(h^4) with complete_ties (O(h^2) without: 25 nodes split
+// a mirror pair of the Gauss-point stencil). With gradient_degree > p the jump term below uses
+// side reconstructions of that degree (O(h^(pg+1)) jump): with degree-p values the jump is
+// O(h^p) in the gradient, O(h^2) for p = 2, whatever eta. Measured for p = 2 (gradient_degree
+// 3, complete_ties, eta = 4/3 on all faces; docs/validation/fluid.md "Known limits"): Kovasznay
+// velocity orders 3.0-3.7 up to nx = 48 and the Re = 100 cavity on 64^2 within 0.01 of Ghia.
+// Not the solver default yet (FluidParams does not pass these options; the Re = 1000 cavity
+// and the 3D tests were not rerun with them). complete_ties: every stencil takes the whole shell
+// of nodes tied with the k-th nearest (mls/stencil.hpp). Optionally
 // (gradient_damping = eta > 0) plus the jump (alpha-damping) term of option B (Nishikawa 2010,
 // method.md §1.10):
 //   (grad u)_G = (grad u)_MLS(x_G) + eta [u_R(x_G) - u_L(x_G)] / ((x_N - x_P) . n) n
@@ -53,11 +68,14 @@
 namespace frazil::fluid {
 
 struct MlsReconstructionOptions {
-  int degree = 2;                // p = 1..3
-  mls::KernelParams kernel{};    // exponential, k_m = 2, kappa = 3 (method.md §1.3)
-  bool averaged_basis = true;    // k-exact form of §1.7 (false: point values at centroids)
-  bool full_derivatives = true;  // full (true) or diffuse MLS derivatives (§1.4)
-  Real gradient_damping = 0.0;   // eta of the jump term of gradient() (Nishikawa's alpha: 4/3)
+  int degree = 2;                   // p = 1..3
+  mls::KernelParams kernel{};       // exponential, k_m = 2, kappa = 3 (method.md §1.3)
+  bool averaged_basis = true;       // k-exact form of §1.7 (false: point values at centroids)
+  bool full_derivatives = true;     // full (true) or diffuse MLS derivatives (§1.4)
+  Real gradient_damping = 0.0;      // eta of the jump term of gradient() (Nishikawa's alpha: 4/3)
+  int gradient_degree = 0;          // MLS degree of the Gauss-point gradients (p..3), 0 = p
+  bool complete_ties = false;       // stencils take the whole shell of tied nodes (mls/stencil.hpp)
+  bool damping_walls_only = false;  // jump term on Dirichlet boundary faces only
 };
 
 // Central moments <(x - x_c)^a>_c of every cell for |a| <= degree, ordered like the MLS basis
@@ -105,8 +123,9 @@ class MlsFaceReconstruction {
     for (Index k = r.offset[q]; k < r.offset[q + 1]; ++k) s += r.coeff[k] * field[r.column[k]];
     return s;
   }
-  void append_side_row(const mesh::Mesh& mesh, Index cell, const Vec3& x, Rows& rows,
-                       std::vector<Real>& dense, std::vector<std::uint8_t>& marked,
+  void append_side_row(const mesh::Mesh& mesh, const mls::MlsOperator& op,
+                       const std::vector<Real>& moments, int degree, Index cell, const Vec3& x,
+                       Rows& rows, std::vector<Real>& dense, std::vector<std::uint8_t>& marked,
                        std::vector<Index>& touched) const;
 
   MlsReconstructionOptions options_;
@@ -115,10 +134,16 @@ class MlsFaceReconstruction {
   mesh::FaceQuadrature quad_;
   std::vector<Index> extra_gauss_, extra_face_;
   std::vector<Vec3> extra_points_;
-  std::vector<Real> moments_;  // cell_central_moments
+  std::vector<Real> moments_;  // cell_central_moments of degree p
   mls::MlsOperator cell_op_;   // rows = cells: derivatives up to order p at the centroids
   mls::MlsOperator gauss_op_;  // rows = Gauss points: value and gradient at x_G
   Rows left_, right_;
+  // Jump term from degree-gradient_degree side reconstructions (only when that degree > p
+  // and gradient_damping > 0): O(h^(pg+1)) jump, so the damping keeps the cubic gradient's order.
+  bool jump_high_ = false;
+  mls::MlsOperator cell_op_high_;
+  std::vector<Real> moments_high_;
+  Rows jump_left_, jump_right_;
   // Per Gauss point: eta n / d of the jump term (zero on boundary faces without a Dirichlet
   // node) and the Dirichlet column of the point (kInvalidIndex: internal face or none).
   std::vector<Vec3> damping_;
