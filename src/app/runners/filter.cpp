@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include "app/runner_registry.hpp"
+#include "app/runners/fluid_case.hpp"
 #include "app/runners/snapshot_output.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
@@ -120,15 +121,7 @@ coupling::FilterCaseParams read_filter_params(const config::ResolvedConfig& cfg,
   p.stall_residual_factor = cfg.get_real("coupling.stall_residual_factor");
   p.inlet_velocity = cfg.get_real("fluid.inlet_velocity");
   read_inlet(cfg, p);
-  p.fluid.density = cfg.get_real("fluid.density");
-  p.fluid.viscosity = cfg.get_real("fluid.viscosity");
-  p.fluid.max_outer_iterations = static_cast<int>(cfg.get_int("fluid.max_outer_iterations"));
-  p.fluid.outer_tolerance = cfg.get_real("fluid.outer_tolerance");
-  p.fluid.relax_velocity = cfg.get_real("fluid.relax_velocity");
-  p.fluid.relax_pressure = cfg.get_real("fluid.relax_pressure");
-  p.fluid.algorithm = cfg.get_string("fluid.algorithm");
-  p.fluid.time_scheme = cfg.get_string("fluid.time_scheme");
-  p.fluid.order = static_cast<int>(cfg.get_int("fluid.order"));
+  apply_fluid_keys(cfg, p.fluid);
   p.coupling.dilute_drag = coupling::dilute_drag_from_name(cfg.get_string("coupling.dilute_drag"));
   p.coupling.interpolation =
       coupling::interpolation_from_name(cfg.get_string("coupling.interpolation"));

@@ -20,6 +20,11 @@ namespace fs = std::filesystem;
 
 fluid::FluidParams read_fluid_params(const config::ResolvedConfig& cfg) {
   fluid::FluidParams p;
+  apply_fluid_keys(cfg, p);
+  return p;
+}
+
+void apply_fluid_keys(const config::ResolvedConfig& cfg, fluid::FluidParams& p) {
   p.density = cfg.get_real("fluid.density");
   p.viscosity = cfg.get_real("fluid.viscosity");
   p.algorithm = cfg.get_string("fluid.algorithm");
@@ -30,7 +35,7 @@ fluid::FluidParams read_fluid_params(const config::ResolvedConfig& cfg) {
   p.outer_tolerance = cfg.get_real("fluid.outer_tolerance");
   p.relax_velocity = cfg.get_real("fluid.relax_velocity");
   p.relax_pressure = cfg.get_real("fluid.relax_pressure");
-  return p;
+  p.non_orthogonal_correctors = static_cast<int>(cfg.get_int("fluid.non_orthogonal_correctors"));
 }
 
 namespace {

@@ -46,6 +46,9 @@ struct FluidCaseErrors {
 
 // FluidParams from [fluid] (density, viscosity, relaxation, tolerances, algorithm, ...).
 fluid::FluidParams read_fluid_params(const config::ResolvedConfig& cfg);
+// Sets the [fluid] solver keys on `p` and leaves the rest as it is (the filter case starts from
+// its own defaults). read_fluid_params is this on a default FluidParams.
+void apply_fluid_keys(const config::ResolvedConfig& cfg, fluid::FluidParams& p);
 
 // Runs the set-up; returns the errors if it has an exact solution. Throws RunError if a steady
 // solve does not converge within fluid.max_steady_iterations.

@@ -47,6 +47,14 @@ void declare_fluid(config::Schema& schema) {
       "Degree p of the MLS reconstruction of face values and gradients (scheme order p + 1): "
       "1 is the robust second-order baseline; 2 and 3 add deferred high-order corrections "
       "(docs/validation/fluid.md, MLS orders 2-3).");
+  s.integer("non_orthogonal_correctors")
+      .min(-1)
+      .max(5)
+      .default_value(-1)
+      .doc(
+          "Extra pressure-correction solves with the deferred non-orthogonal term (method.md "
+          "§2.4); -1: automatic, 1 when the mesh's largest non-orthogonality exceeds 20 degrees "
+          "(split triangles, tetrahedra), else 0; off with a filter medium.");
   s.real("relax_pressure", "-")
       .min(0.0)
       .max(1.0)
