@@ -64,6 +64,15 @@ void FluidSolver::ensure_operators() {
   if (params_.order >= 2) {  // MLS degree p: method.md §1.7-1.10, mls_gradient.hpp
     MlsReconstructionOptions mo;
     mo.degree = params_.order;
+    if (params_.order == 2) {
+      // The gradient of a quadratic fit caps the viscous term at O(h^2) (even degree: the
+      // two-point face rule cancels only odd error terms), so p = 2 takes its Gauss-point
+      // gradients from cubic fits on tie-complete stencils, with the jump term (eta = 4/3, from
+      // cubic side values) that couples the wall cells (docs/validation/fluid.md, MLS p = 2).
+      mo.gradient_degree = 3;
+      mo.complete_ties = true;
+      mo.gradient_damping = 4.0 / 3.0;
+    }
     grad_p_op_ = std::make_unique<MlsFaceIntegralGradient>(*mesh_, mo, p_mask);
     mls_u_ = std::make_unique<MlsFaceReconstruction>(*mesh_, mo, velocity_dirichlet_mask(b));
     mls_flux_ = std::make_unique<MlsFluxCorrection>(*mesh_, mo);

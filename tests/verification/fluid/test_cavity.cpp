@@ -92,19 +92,12 @@ testing::CavitySetup order2_simplec(Index n, double re) {
   return cs;
 }
 
-// Disabled (fails, docs/validation/fluid.md cavity section): at order 2 and Re = 100 the
-// residual reaches 1e-6 in ~150 iterations and then rises again; on 64^2 it does not reach the
-// 1e-7 outer tolerance in 20000 iterations (236 s CPU), where max|v - v_Ghia| = 0.0101 > 0.01
-// (0.0095 when the residual first reached 1e-6). Cause (measured): the plain MLS Gauss-point
-// gradient of the viscous flux hardly couples the wall cell (see CavityWallGradient below); the
-// lid row drifts (0.05 on 32^2). With the jump term (MlsReconstructionOptions::
-// gradient_damping = 4/3) this test passes (0.0048 / 0.0091, 212 iterations), but the solver
-// does not set it yet: it lowers the Kovasznay MLS fitted orders below their gates (the cavity
-// section of docs/validation/fluid.md has the numbers).
-// For p = 2 the jump of the degree-2 side values is O(h^2) in the gradient (MlsViscousOrder),
-// so no eta keeps order 3; the degree-3 Gauss-point gradient (gradient_degree = 3, viscous
-// operator O(h^4)) couples the wall even less (32^2, no damping: max|du| 0.0754).
-TEST(CavityRe100, DISABLED_Order2Quads64MatchesGhia) {
+// The gate at order >= 2. With the plain degree-2 Gauss-point gradients of the viscous
+// flux the residual stalled (max|v - v_Ghia| = 0.0101 after 20000 iterations): that gradient
+// hardly couples the wall cell (CavityWallGradient below) and caps the viscous term at O(h^2)
+// (MlsViscousOrder). p = 2 now takes cubic Gauss-point gradients on tie-complete stencils with
+// the eta = 4/3 jump term from cubic side values (fluid_solver.cpp; docs/validation/fluid.md).
+TEST(CavityRe100, Order2Quads64MatchesGhia) {
   const testing::CavityResult r = testing::run_cavity(order2_simplec(64, 100.0));
   print("cavity Re=100 64^2 order 2 SIMPLEC", r);
   EXPECT_TRUE(r.converged);

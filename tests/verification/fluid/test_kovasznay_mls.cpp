@@ -73,12 +73,11 @@ TEST(KovasznayMls, Degree3Pressure) {
   EXPECT_GE(study(3).op, 3.0);
 }
 
-// Known failure (2026-12-17), with the high-order Rhie–Chow pressure term of method.md §1.11
-// implemented (rhie_chow.hpp, for p >= 2): fitted 2.38 (pairwise 2.71, 3.07, 2.74, 2.15; 2.37
-// with the classical term). The bracket was not the limiting error: at nx = 36 the interior
-// pressure error (away from the two boundary cell layers) converges at ~1.7-2.0
-// (DISABLED_PressureErrorByRegion; docs/validation/fluid.md, "MLS orders 2–3").
-TEST(KovasznayMls, DISABLED_Degree2PressureHighOrderRhieChow) {
+// method.md §1.12's gate with the high-order Rhie–Chow term (rhie_chow.hpp). It failed (2.38:
+// the interior pressure error converged at ~2, DISABLED_PressureErrorByRegion) until p = 2 took
+// cubic Gauss-point gradients for its viscous flux (fluid_solver.cpp): the quadratic fit's
+// O(h^2) viscous error went into the pressure.
+TEST(KovasznayMls, Degree2PressureHighOrderRhieChow) {
   EXPECT_GE(study(2).op, 2.7);
 }
 
