@@ -13,6 +13,20 @@
 
 namespace frazil::fluid::testing {
 
+// The exact solution at Re = 40, evaluated at mesh coordinates x_m in [0, 1.5] x [0, 2]
+// (x = x_m - (0.5, 0.5)).
+struct KovasznayExact {
+  static constexpr double kRe = 40.0;
+  double lambda =
+      kRe / 2.0 - std::sqrt(kRe * kRe / 4.0 + 4.0 * std::numbers::pi * std::numbers::pi);
+  Vec3 u(const Vec3& xm) const {
+    const double x = xm.x() - 0.5, y = xm.y() - 0.5, pi = std::numbers::pi;
+    return Vec3(1.0 - std::exp(lambda * x) * std::cos(2 * pi * y),
+                lambda / (2 * pi) * std::exp(lambda * x) * std::sin(2 * pi * y), 0.0);
+  }
+  double p(const Vec3& xm) const { return 0.5 * (1.0 - std::exp(2.0 * lambda * (xm.x() - 0.5))); }
+};
+
 struct KovasznayErrors {
   double h, u, v, p;
   int iterations;
@@ -23,19 +37,10 @@ struct KovasznayErrors {
 // nx x (4/3 nx) quads (or each split into two triangles); `order` is FluidParams::order (the MLS
 // degree of the face reconstruction).
 inline KovasznayErrors run_kovasznay(Index nx, bool triangles, int order = 1) {
-  const double re = 40.0;
-  const double pi = std::numbers::pi;
-  const double lam = re / 2.0 - std::sqrt(re * re / 4.0 + 4.0 * pi * pi);
-  const Vec3 shift(-0.5, -0.5, 0.0);
-  auto exact_u = [=](const Vec3& xm) {
-    const Vec3 x = xm + shift;
-    return Vec3(1.0 - std::exp(lam * x.x()) * std::cos(2 * pi * x.y()),
-                lam / (2 * pi) * std::exp(lam * x.x()) * std::sin(2 * pi * x.y()), 0.0);
-  };
-  auto exact_p = [=](const Vec3& xm) {
-    const Vec3 x = xm + shift;
-    return 0.5 * (1.0 - std::exp(2.0 * lam * x.x()));
-  };
+  const KovasznayExact solution;
+  const double re = KovasznayExact::kRe;
+  auto exact_u = [solution](const Vec3& x) { return solution.u(x); };
+  auto exact_p = [solution](const Vec3& x) { return solution.p(x); };
   const Index ny = nx * 4 / 3;
   const mesh::Mesh m = mesh::make_channel_2d({1.5, 2.0, nx, ny, 1.0, triangles, std::nullopt});
   FluidParams prm;

@@ -104,14 +104,9 @@ struct Run {
 
 std::vector<double> kovasznay_state(int order, const Run& r, Index nx = 9,
                                     bool report_regions = false) {
-  const double re = 40.0;
-  const double pi = std::numbers::pi;
-  const double lam = re / 2.0 - std::sqrt(re * re / 4.0 + 4.0 * pi * pi);
-  auto exact_u = [=](const Vec3& xm) {
-    const Vec3 x = xm + Vec3(-0.5, -0.5, 0.0);
-    return Vec3(1.0 - std::exp(lam * x.x()) * std::cos(2 * pi * x.y()),
-                lam / (2 * pi) * std::exp(lam * x.x()) * std::sin(2 * pi * x.y()), 0.0);
-  };
+  const testing::KovasznayExact solution;
+  const double re = testing::KovasznayExact::kRe;
+  auto exact_u = [solution](const Vec3& x) { return solution.u(x); };
   const mesh::Mesh m = mesh::make_channel_2d({1.5, 2.0, nx, nx * 4 / 3, 1.0, false, std::nullopt});
   FluidParams prm;
   prm.order = order;
@@ -137,9 +132,7 @@ std::vector<double> kovasznay_state(int order, const Run& r, Index nx = 9,
     EXPECT_TRUE(s.solve_steady().converged);
   }
   if (report_regions) {  // pressure error in the two cell layers along the boundary vs inside
-    auto exact_p = [=](const Vec3& xm) {
-      return 0.5 * (1.0 - std::exp(2.0 * lam * (xm.x() - 0.5)));
-    };
+    auto exact_p = [solution](const Vec3& x) { return solution.p(x); };
     const double h = testing::mesh_size(m);
     std::vector<double> ep(static_cast<std::size_t>(m.n_cells()));
     double vol = 0.0, shift = 0.0;
