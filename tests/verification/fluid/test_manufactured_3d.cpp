@@ -235,13 +235,20 @@ TEST(EthierSteinman3d, DISABLED_Order1TetsSecondOrder) {
   EXPECT_GE(s.op, 1.7);
 }
 
-// Not established (2026-12-17): 4^3, 8^3, 12^3 converge (L2 |u| 4.8e-1, 3.8e-2, 9.6e-3; p 4.0e-1,
-// 1.5e-1, 5.5e-2; pairwise 8^3 -> 12^3: velocity 3.42, pressure 2.54) but SIMPLE does not converge
-// on 16^3 (residual 4.5e-7 at iteration 300, then growing; 886 s), and 12^3 alone takes 160 s.
-TEST(EthierSteinman3d, DISABLED_Order2HexesThirdOrderVelocity) {
-  const Study& s = study(false, 2, kHexLevels);
-  EXPECT_GE(s.ov, 2.7);
-  EXPECT_GE(s.op, 1.7);  // classical Rhie–Chow term: >= 2 - 0.3 only
+// MLS degree 2 on hexes. Before session 5 SIMPLE did not converge on 16^3 (residual growing after
+// 300 iterations). With the cubic viscous Gauss-point gradients of p = 2 and the high-order
+// Rhie-Chow term: 8^3, 12^3, 16^3 converge in 36, 49, 78 iterations (60 s user time), L2 |u|
+// 3.18e-3, 8.27e-4, 3.12e-4 (pairwise 3.32, 3.38).
+TEST(EthierSteinman3d, Order2HexesThirdOrderVelocity) {
+  EXPECT_GE(study(false, 2, {8, 12, 16}).ov, 2.7);
+}
+
+// Known failure (2026-12-17, session 5): the pressure gate of the high-order Rhie-Chow term
+// (method.md §1.12). L2 p 2.70e-2, 8.34e-3, 3.93e-3, 1.42e-3 on 8^3 ... 24^3: pairwise 2.90, 2.62,
+// 2.51, fitted on 12-24 2.55; the wall cell layer dominates (rms wall grad p error 0.29 ... 0.089
+// against 0.045 ... 0.006 in the core). 24^3 alone takes 210 s.
+TEST(EthierSteinman3d, DISABLED_Order2HexesPressureHighOrderRhieChow) {
+  EXPECT_GE(study(false, 2, kHexLevels).op, 2.7);
 }
 
 }  // namespace
