@@ -73,6 +73,14 @@ void FluidSolver::ensure_operators() {
       mo.complete_ties = true;
       mo.gradient_damping = 4.0 / 3.0;
     }
+    if (params_.order == 3 && mesh_->dim() == 2) {
+      // The same cap one degree up, at the boundary: the cubic fit's gradient is O(h^3) at the
+      // one-sided wall and near-wall Gauss points (no symmetric cancellation there), an O(h^2)
+      // momentum truncation error in the wall band that held the Kovasznay pressure at order
+      // 3.4; quartic Gauss-point gradients give 4.0 (docs/validation/fluid.md, MLS p = 3). 2D
+      // only: the 3D cell moments are exact to degree 3 (cell_central_moments).
+      mo.gradient_degree = 4;
+    }
     grad_p_op_ = std::make_unique<MlsFaceIntegralGradient>(*mesh_, mo, p_mask);
     mls_u_ = std::make_unique<MlsFaceReconstruction>(*mesh_, mo, velocity_dirichlet_mask(b));
     mls_flux_ = std::make_unique<MlsFluxCorrection>(*mesh_, mo);

@@ -113,10 +113,13 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
   }
   const int p = options.degree;
   const int pg = options.gradient_degree != 0 ? options.gradient_degree : p;
-  if (pg < p || pg > 3) {
+  if (pg < p || pg > mls::kMaxDegree) {
     throw InputError("fluid MLS reconstruction: gradient degree " +
                      std::to_string(options.gradient_degree) + " is outside " + std::to_string(p) +
-                     "..3 (0 = degree)");
+                     "..4 (0 = degree)");
+  }
+  if (pg == 4 && dim_ == 3) {  // cell_central_moments' tetrahedron rule is exact to degree 3
+    throw InputError("fluid MLS reconstruction: gradient degree 4 is 2D only");
   }
   const Index ni = mesh.n_internal_faces();
   quad_ = mesh::face_quadrature(mesh, p);
@@ -239,7 +242,9 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
       }
     }
   }
-  if (pg != p && options.gradient_damping > 0.0) {
+  // Side values of degree pg need derivatives up to pg <= 3 (mls/shape_functions.hpp); with
+  // pg = 4 the jump term keeps the degree-p side values.
+  if (pg != p && pg <= 3 && options.gradient_damping > 0.0) {
     jump_high_ = true;
     so.degree = pg;
     oo.shape.degree = pg;

@@ -23,8 +23,12 @@
 // O(h^p) in the gradient, O(h^2) for p = 2, whatever eta. Measured for p = 2 (gradient_degree
 // 3, complete_ties, eta = 4/3 on all faces; docs/validation/fluid.md "Known limits"): Kovasznay
 // velocity orders 3.0-3.7 up to nx = 48 and the Re = 100 cavity on 64^2 within 0.01 of Ghia.
-// Not the solver default yet (FluidParams does not pass these options; the Re = 1000 cavity
-// and the 3D tests were not rerun with them). complete_ties: every stencil takes the whole shell
+// The solver sets them for p = 2 (fluid_solver.cpp). gradient_degree = 4 (2D only: the 3D cell
+// moments are exact to degree 3) is the solver's p = 3 setting: a cubic fit's gradient is O(h^3)
+// at the one-sided wall and near-wall Gauss points, where no symmetric cancellation helps (O(h^2)
+// momentum truncation in the wall band, Kovasznay p = 3 pressure order 3.4; quartic: 4.0). With
+// gradient_degree = 4 the jump term (if eta > 0) keeps degree-p side values (the centroid
+// operator stops at third derivatives). complete_ties: every stencil takes the whole shell
 // of nodes tied with the k-th nearest (mls/stencil.hpp). Optionally
 // (gradient_damping = eta > 0) plus the jump (alpha-damping) term of option B (Nishikawa 2010,
 // method.md §1.10):
@@ -73,7 +77,7 @@ struct MlsReconstructionOptions {
   bool averaged_basis = true;       // k-exact form of §1.7 (false: point values at centroids)
   bool full_derivatives = true;     // full (true) or diffuse MLS derivatives (§1.4)
   Real gradient_damping = 0.0;      // eta of the jump term of gradient() (Nishikawa's alpha: 4/3)
-  int gradient_degree = 0;          // MLS degree of the Gauss-point gradients (p..3), 0 = p
+  int gradient_degree = 0;          // MLS degree of the Gauss-point gradients (p..4), 0 = p
   bool complete_ties = false;       // stencils take the whole shell of tied nodes (mls/stencil.hpp)
   bool damping_walls_only = false;  // jump term on Dirichlet boundary faces only
 };

@@ -108,7 +108,7 @@ MlsOperator build_operator(const StencilBuilder& builder, const Stencils& stenci
     throw InputError("mls: operator dim " + std::to_string(so.dim) + " differs from the stencil " +
                      "builder's " + std::to_string(builder.dim()));
   }
-  if (so.degree < 1) throw InputError("mls: operator degree must be 1..3");
+  if (so.degree < 1) throw InputError("mls: operator degree must be 1..4");
   if (owner_points.size() != static_cast<std::size_t>(stencils.size())) {
     throw InputError("mls: " + std::to_string(owner_points.size()) + " owner points for " +
                      std::to_string(stencils.size()) + " stencils");

@@ -9,7 +9,7 @@ namespace {
 
 using Exps = std::array<int, 3>;
 
-constexpr std::array<Exps, 10> kExps2d = {{{0, 0, 0},
+constexpr std::array<Exps, 15> kExps2d = {{{0, 0, 0},
                                            {1, 0, 0},
                                            {0, 1, 0},
                                            {2, 0, 0},
@@ -18,27 +18,37 @@ constexpr std::array<Exps, 10> kExps2d = {{{0, 0, 0},
                                            {3, 0, 0},
                                            {2, 1, 0},
                                            {1, 2, 0},
-                                           {0, 3, 0}}};
+                                           {0, 3, 0},
+                                           {4, 0, 0},
+                                           {3, 1, 0},
+                                           {2, 2, 0},
+                                           {1, 3, 0},
+                                           {0, 4, 0}}};
 
-constexpr std::array<Exps, 20> kExps3d = {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {2, 0, 0},
-                                           {1, 1, 0}, {1, 0, 1}, {0, 2, 0}, {0, 1, 1}, {0, 0, 2},
-                                           {3, 0, 0}, {2, 1, 0}, {2, 0, 1}, {1, 2, 0}, {1, 1, 1},
-                                           {1, 0, 2}, {0, 3, 0}, {0, 2, 1}, {0, 1, 2}, {0, 0, 3}}};
+constexpr std::array<Exps, 35> kExps3d = {
+    {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {2, 0, 0}, {1, 1, 0}, {1, 0, 1},
+     {0, 2, 0}, {0, 1, 1}, {0, 0, 2}, {3, 0, 0}, {2, 1, 0}, {2, 0, 1}, {1, 2, 0},
+     {1, 1, 1}, {1, 0, 2}, {0, 3, 0}, {0, 2, 1}, {0, 1, 2}, {0, 0, 3}, {4, 0, 0},
+     {3, 1, 0}, {3, 0, 1}, {2, 2, 0}, {2, 1, 1}, {2, 0, 2}, {1, 3, 0}, {1, 2, 1},
+     {1, 1, 2}, {1, 0, 3}, {0, 4, 0}, {0, 3, 1}, {0, 2, 2}, {0, 1, 3}, {0, 0, 4}}};
 
 // falling[a][b] = a! / (a − b)! for b ≤ a, 0 otherwise.
-constexpr int kFalling[4][4] = {{1, 0, 0, 0}, {1, 1, 0, 0}, {1, 2, 2, 0}, {1, 3, 6, 6}};
-constexpr int kBinomial[4][4] = {{1, 0, 0, 0}, {1, 1, 0, 0}, {1, 2, 1, 0}, {1, 3, 3, 1}};
+constexpr int kFalling[5][5] = {
+    {1, 0, 0, 0, 0}, {1, 1, 0, 0, 0}, {1, 2, 2, 0, 0}, {1, 3, 6, 6, 0}, {1, 4, 12, 24, 24}};
+constexpr int kBinomial[5][5] = {
+    {1, 0, 0, 0, 0}, {1, 1, 0, 0, 0}, {1, 2, 1, 0, 0}, {1, 3, 3, 1, 0}, {1, 4, 6, 4, 1}};
 
 const Exps* exps_table(int dim) {
   return dim == 2 ? kExps2d.data() : kExps3d.data();
 }
 
-void powers(const Vec3& xi, Real pw[3][4]) {
+void powers(const Vec3& xi, Real pw[3][5]) {
   for (int k = 0; k < 3; ++k) {
     pw[k][0] = 1.0;
     pw[k][1] = xi[k];
     pw[k][2] = xi[k] * xi[k];
     pw[k][3] = pw[k][2] * xi[k];
+    pw[k][4] = pw[k][3] * xi[k];
   }
 }
 
@@ -46,15 +56,15 @@ void powers(const Vec3& xi, Real pw[3][4]) {
 
 int basis_size(int dim, int degree) {
   if ((dim != 2 && dim != 3) || degree < 0 || degree > kMaxDegree) {
-    throw InputError("mls: basis needs dim 2 or 3 and degree 0..3, got dim " + std::to_string(dim) +
+    throw InputError("mls: basis needs dim 2 or 3 and degree 0..4, got dim " + std::to_string(dim) +
                      ", degree " + std::to_string(degree));
   }
-  static constexpr int kSizes[2][4] = {{1, 3, 6, 10}, {1, 4, 10, 20}};
+  static constexpr int kSizes[2][5] = {{1, 3, 6, 10, 15}, {1, 4, 10, 20, 35}};
   return kSizes[dim - 2][degree];
 }
 
 const std::array<int, 3>& multi_index(int dim, int c) {
-  FRAZIL_ASSERT(c >= 0 && c < basis_size(dim, 3));
+  FRAZIL_ASSERT(c >= 0 && c < basis_size(dim, kMaxDegree));
   return exps_table(dim)[c];
 }
 
@@ -68,10 +78,10 @@ int component_index(int dim, int ax, int ay, int az) {
   if (ax < 0 || ay < 0 || az < 0 || order > kMaxDegree || (dim == 2 && az != 0)) {
     throw InputError("mls: no derivative component (" + std::to_string(ax) + ", " +
                      std::to_string(ay) + ", " + std::to_string(az) + ") in " +
-                     std::to_string(dim) + "D (orders 0..3)");
+                     std::to_string(dim) + "D (orders 0..4)");
   }
   const Exps* t = exps_table(dim);
-  const int n = basis_size(dim, 3);
+  const int n = basis_size(dim, kMaxDegree);
   for (int c = 0; c < n; ++c) {
     if (t[c][0] == ax && t[c][1] == ay && t[c][2] == az) return c;
   }
@@ -79,7 +89,7 @@ int component_index(int dim, int ax, int ay, int az) {
 }
 
 void eval_basis(int dim, int degree, const Vec3& xi, Real* out) {
-  Real pw[3][4];
+  Real pw[3][5];
   powers(xi, pw);
   const Exps* t = exps_table(dim);
   const int m = basis_size(dim, degree);
@@ -87,7 +97,7 @@ void eval_basis(int dim, int degree, const Vec3& xi, Real* out) {
 }
 
 void eval_basis_derivatives(int dim, int degree, const Vec3& xi, int max_order, Real* out) {
-  Real pw[3][4];
+  Real pw[3][5];
   powers(xi, pw);
   const Exps* t = exps_table(dim);
   const int m = basis_size(dim, degree);
@@ -111,10 +121,11 @@ void eval_basis_derivatives(int dim, int degree, const Vec3& xi, int max_order, 
 
 void eval_averaged_basis(int dim, int degree, const Vec3& xi_j, Real h, const Real* moments,
                          Real* out) {
-  Real pw[3][4];
+  Real pw[3][5];
   powers(xi_j, pw);
   const Real inv_h = 1.0 / h;
-  const Real inv_h_pow[4] = {1.0, inv_h, inv_h * inv_h, inv_h * inv_h * inv_h};
+  const Real inv_h_pow[5] = {1.0, inv_h, inv_h * inv_h, inv_h * inv_h * inv_h,
+                             inv_h * inv_h * inv_h * inv_h};
   const Exps* t = exps_table(dim);
   const int m = basis_size(dim, degree);
   for (int i = 0; i < m; ++i) {

@@ -1,13 +1,15 @@
 #pragma once
-// Complete polynomial bases of degree 0-3 in 2D and 3D, in shifted and scaled
+// Complete polynomial bases of degree 0-4 in 2D and 3D, in shifted and scaled
 // coordinates (method.md §1.2).
 //
 //   ξ = (x − x_I) / h_I,   p(ξ) = [ξ^α]  for all multi-indices |α| ≤ p,
-//   m = C(p + d, d)  (3, 6, 10 in 2D; 4, 10, 20 in 3D for p = 1, 2, 3).
+//   m = C(p + d, d)  (3, 6, 10, 15 in 2D; 4, 10, 20, 35 in 3D for p = 1, 2, 3, 4).
 //
 // Ordering ("graded, x-major"): by total degree, then by decreasing exponent of ξ,
 // then of η. 2D: 1, ξ, η, ξ², ξη, η², ξ³, ξ²η, ξη², η³.
 // 3D: 1, ξ, η, ζ, ξ², ξη, ξζ, η², ηζ, ζ², ξ³, ξ²η, ξ²ζ, ξη², ξηζ, ξζ², η³, η²ζ, ηζ², ζ³.
+// Degree 4 (2D: ξ⁴, ξ³η, ξ²η², ξη³, η⁴; 3D likewise) serves the Gauss-point gradients of the
+// degree-3 fluid reconstruction (fluid/mls_face_reconstruction.hpp, gradient_degree = 4).
 //
 // The same ordering numbers derivative components everywhere in the module:
 // component c is the derivative D^{α_c} where α_c is the exponent of basis function
@@ -23,10 +25,10 @@
 
 namespace frazil::mls {
 
-inline constexpr int kMaxDegree = 3;
-inline constexpr int kMaxBasisSize = 20;  // C(3 + 3, 3)
+inline constexpr int kMaxDegree = 4;
+inline constexpr int kMaxBasisSize = 35;  // C(4 + 3, 3)
 
-// m = C(degree + dim, dim); dim in {2, 3}, degree in [0, 3]. Throws InputError otherwise.
+// m = C(degree + dim, dim); dim in {2, 3}, degree in [0, 4]. Throws InputError otherwise.
 int basis_size(int dim, int degree);
 
 // Number of derivative components of order 0..max_order (= basis_size(dim, max_order)).
@@ -34,13 +36,13 @@ inline int n_components(int dim, int max_order) {
   return basis_size(dim, max_order);
 }
 
-// Exponents of basis function / derivative component c (c < basis_size(dim, 3)).
+// Exponents of basis function / derivative component c (c < basis_size(dim, kMaxDegree)).
 const std::array<int, 3>& multi_index(int dim, int c);
 
 // Total order |α_c| of component c.
 int component_order(int dim, int c);
 
-// Component index of D^(ax, ay, az). Throws InputError if the order exceeds 3 or az ≠ 0 in 2D.
+// Component index of D^(ax, ay, az). Throws InputError if the order exceeds 4 or az ≠ 0 in 2D.
 int component_index(int dim, int ax, int ay, int az = 0);
 
 // First component index of the derivatives of the given order (0, 1, 1 + d, ...).

@@ -37,7 +37,7 @@ void validate(const ShapeOptions& o) {
     throw InputError("mls: dim must be 2 or 3, got " + std::to_string(o.dim));
   }
   if (o.degree < 0 || o.degree > kMaxDegree) {
-    throw InputError("mls: degree must be in [0, 3], got " + std::to_string(o.degree));
+    throw InputError("mls: degree must be in [0, 4], got " + std::to_string(o.degree));
   }
   if (o.max_derivative < 0 || o.max_derivative > 3) {
     throw InputError("mls: max_derivative must be in [0, 3], got " +

@@ -50,7 +50,7 @@ enum class DerivativeMode { full, diffuse };
 
 struct ShapeOptions {
   int dim = 2;             // 2 or 3
-  int degree = 1;          // p = 1..3 (0 = Shepard, the last fallback)
+  int degree = 1;          // p = 1..4 (0 = Shepard, the last fallback)
   int max_derivative = 1;  // highest derivative order computed, 0..3 (3 is always diffuse)
   DerivativeMode mode = DerivativeMode::full;
   KernelParams kernel;

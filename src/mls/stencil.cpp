@@ -12,7 +12,7 @@
 namespace frazil::mls {
 
 int default_stencil_size(int dim, int degree) {
-  static constexpr int kSize[2][3] = {{9, 16, 25}, {15, 30, 56}};
+  static constexpr int kSize[2][4] = {{9, 16, 25, 36}, {15, 30, 56, 88}};
   basis_size(dim, degree);  // validates dim and degree
   return kSize[dim - 2][std::max(degree, 1) - 1];
 }

@@ -3,7 +3,8 @@
 // values at the boundary Gauss points), the owner- and neighbour-side values and the Gauss-point
 // gradients reproduce that polynomial exactly at every face Gauss point — 2D graded and jittered
 // quads, split and jittered triangles, 3D hexahedra and Kuhn tetrahedra, p = 1..3, with and
-// without Dirichlet boundary nodes. The cell averages come from quadratures written here
+// without Dirichlet boundary nodes (and, for p = 3 in 2D, quartic Gauss-point gradients
+// reproducing degree 4). The cell averages come from quadratures written here
 // (independent of the module's moment computation). A polynomial of degree p + 1 is not
 // reproduced (the check is not vacuous). Built on it: the face-integral pressure gradient
 // (mls_gradient.hpp) gives the exact cell average of the gradient of such a polynomial, and the
@@ -11,6 +12,7 @@
 // exact face integrals rho int u.n dS.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -220,6 +222,52 @@ TEST(MlsFaceReconstruction, RejectsBadInput) {
   EXPECT_THROW(MlsFaceReconstruction(m, opt, mask), InputError);
   opt.degree = 2;
   EXPECT_THROW(MlsFaceReconstruction(m, opt, std::vector<unsigned char>(3, 0)), InputError);
+  opt.degree = 3;
+  opt.gradient_degree = 5;
+  EXPECT_THROW(MlsFaceReconstruction(m, opt, mask), InputError);
+  // Quartic gradients are 2D only (the 3D cell moments are exact to degree 3).
+  const mesh::Mesh box = mesh::make_box_3d({Vec3::Zero(), Vec3(1, 1, 1), 3, 3, 3});
+  opt.gradient_degree = 4;
+  EXPECT_THROW(MlsFaceReconstruction(
+                   box, opt,
+                   std::vector<unsigned char>(static_cast<std::size_t>(box.n_boundary_faces()), 0)),
+               InputError);
+}
+
+// p = 3 with quartic Gauss-point gradients (gradient_degree = 4, the 2D solver setting,
+// fluid_solver.cpp): the gradients reproduce every polynomial of degree <= 4 at all Gauss points,
+// with and without Dirichlet nodes, and not one of degree 5.
+TEST(MlsFaceReconstruction, QuarticGaussPointGradients) {
+  for (const std::string name : {"quads", "jittered_triangles"}) {
+    const mesh::Mesh m = make_mesh(name);
+    for (const unsigned char dirichlet : {0, 1}) {
+      const std::vector<unsigned char> mask(static_cast<std::size_t>(m.n_boundary_faces()),
+                                            dirichlet);
+      MlsReconstructionOptions opt;
+      opt.degree = 3;
+      opt.gradient_degree = 4;
+      const MlsFaceReconstruction rec(m, opt, mask);
+      EXPECT_TRUE(rec.gauss_stats().all_at_requested_degree()) << describe(rec.gauss_stats());
+      for (int deg = 0; deg <= 5; ++deg) {
+        const Poly f{deg};
+        const std::vector<Real> v = field_of(m, rec, f);
+        Real err = 0.0;
+        for (Index q = 0; q < rec.n_gauss(); ++q) {
+          const Vec3& x = rec.quadrature().points[q];
+          const Vec3 g = rec.gradient(q, v);
+          for (int k = 0; k < 2; ++k) {
+            err = std::max(err,
+                           std::abs(g[k] - f.eval(x, k)) / std::max(1.0, std::abs(f.eval(x, k))));
+          }
+        }
+        if (deg <= 4) {
+          EXPECT_LT(err, 1e-8) << name << " degree " << deg << " dirichlet " << int(dirichlet);
+        } else {
+          EXPECT_GT(err, 1e-6) << name << " degree " << deg << " dirichlet " << int(dirichlet);
+        }
+      }
+    }
+  }
 }
 
 TEST(MlsFaceIntegralGradient, ExactCellAverageOfTheGradient) {

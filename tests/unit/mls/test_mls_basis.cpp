@@ -22,13 +22,15 @@ TEST(MlsBasis, SizesAreBinomial) {
   EXPECT_EQ(basis_size(3, 1), 4);
   EXPECT_EQ(basis_size(3, 2), 10);
   EXPECT_EQ(basis_size(3, 3), 20);
+  EXPECT_EQ(basis_size(2, 4), 15);
+  EXPECT_EQ(basis_size(3, 4), 35);
   EXPECT_THROW(basis_size(1, 1), InputError);
-  EXPECT_THROW(basis_size(2, 4), InputError);
+  EXPECT_THROW(basis_size(2, 5), InputError);
 }
 
 TEST(MlsBasis, ComponentNumbering) {
   for (int dim : {2, 3}) {
-    for (int c = 0; c < basis_size(dim, 3); ++c) {
+    for (int c = 0; c < basis_size(dim, 4); ++c) {
       const auto& e = multi_index(dim, c);
       EXPECT_EQ(component_index(dim, e[0], e[1], e[2]), c);
       if (c > 0) {
@@ -42,7 +44,8 @@ TEST(MlsBasis, ComponentNumbering) {
   EXPECT_EQ(component_index(2, 1, 1), 4);     // xy
   EXPECT_EQ(component_index(3, 0, 1, 1), 8);  // yz
   EXPECT_THROW(component_index(2, 0, 0, 1), InputError);
-  EXPECT_THROW(component_index(3, 2, 2, 0), InputError);
+  EXPECT_EQ(component_index(3, 2, 2, 0), 23);  // x^2 y^2, degree 4
+  EXPECT_THROW(component_index(3, 3, 2, 0), InputError);
 }
 
 TEST(MlsBasis, DerivativesMatchFiniteDifferences) {

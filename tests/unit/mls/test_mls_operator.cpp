@@ -299,7 +299,7 @@ TEST(MlsOperator, BadInputThrows) {
   oo.shape.dim = 3;
   EXPECT_THROW(build_operator(builder, st, cloud, cloud, iota(cloud.size()), oo), InputError);
   oo = OperatorOptions{};
-  oo.shape.degree = 4;
+  oo.shape.degree = 5;
   EXPECT_THROW(build_operator(builder, st, cloud, cloud, iota(cloud.size()), oo), InputError);
 }
 

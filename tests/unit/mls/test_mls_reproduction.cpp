@@ -1,6 +1,7 @@
 // Polynomial reproduction of the MLS shape functions (method.md §1.1, §1.4):
-// every monomial x^α with |α| ≤ p and all its derivatives up to order 3 (full first and
-// second derivatives, or diffuse; third always diffuse) are reproduced to ≤ 1e-10
+// every monomial x^α with |α| ≤ p (p = 1..3; p = 4 in 2D) and all its derivatives up to order 3
+// (p = 4: order 1) (full first and second derivatives, or diffuse; third always diffuse) are
+// reproduced to ≤ 1e-10
 // relative (|error| ≤ 1e-10 · max(1, |exact|), monomials on the unit box are O(1)) at
 // interior and boundary points of structured, 30 %-jittered and simplex-centroid clouds.
 
@@ -19,7 +20,7 @@ namespace {
 
 using testing::CloudKind;
 
-constexpr int kStencil[2][3] = {{9, 16, 25}, {15, 30, 56}};
+constexpr int kStencil[2][4] = {{9, 16, 25, 36}, {15, 30, 56, 88}};
 
 struct Case {
   int dim;
@@ -61,12 +62,15 @@ TEST_P(Reproduction, MonomialsAndDerivatives) {
   ShapeOptions opt;
   opt.dim = c.dim;
   opt.degree = c.degree;
-  opt.max_derivative = 3;
+  // Degree 4 serves gradients only (fluid/mls_face_reconstruction.hpp): values and first
+  // derivatives.
+  const int max_d = c.degree == 4 ? 1 : 3;
+  opt.max_derivative = max_d;
   opt.mode = c.mode;
   opt.kernel.kind = c.kernel;
   ShapeFunctionEvaluator ev(opt);
   const int m = basis_size(c.dim, c.degree);
-  const int n_comp = n_components(c.dim, 3);
+  const int n_comp = n_components(c.dim, max_d);
   const Real h = 1.0 / n_side;
 
   for (const Vec3& x : evaluation_points(c.dim, 3)) {
@@ -111,6 +115,10 @@ std::vector<Case> all_cases() {
       cases.push_back(
           {dim, p, CloudKind::simplex, DerivativeMode::full, KernelKind::exponential_tensor});
     }
+  }
+  // Degree 4 (the quartic Gauss-point gradients of the 2D fluid p = 3 reconstruction).
+  for (CloudKind cl : {CloudKind::structured, CloudKind::jittered, CloudKind::simplex}) {
+    cases.push_back({2, 4, cl, DerivativeMode::full, KernelKind::exponential});
   }
   return cases;
 }

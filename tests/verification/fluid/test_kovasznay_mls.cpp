@@ -5,11 +5,11 @@
 // 4), fitted on the finest three, asserted against the method.md §1.12 table:
 //   velocity  p = 2: >= 2.7,  p = 3: >= 3.7;
 //   pressure  >= 2 / >= 3 (the classical Rhie–Chow term's orders), >= 2.7 / >= 3.7 with the
-//             high-order term of §1.11, which rhie_chow.cpp now uses for p >= 2: those two
-//             gates still fail and stay DISABLED_ (measured 2.38 / 3.41 on 2026-12-17).
-// Measured (2026-12-17, high-order term): p = 2 u 2.83, v 3.12, p 2.38; p = 3 u 4.42, v 4.97,
-// p 3.41 (classical term: 2.79, 3.10, 2.37; 4.33, 4.99, 3.29). The pairwise p = 2 velocity order
-// on the finest pair is lower (u 2.62): see docs/validation/fluid.md, "MLS orders 2–3".
+//             high-order term of §1.11, which rhie_chow.cpp uses for p >= 2.
+// Measured (2026-12-17, high-order term, quadratic / cubic viscous Gauss-point gradients):
+// p = 2 u 2.83, v 3.12, p 2.38; p = 3 u 4.42, v 4.97, p 3.41. Since then p = 2 takes cubic and
+// p = 3 (2D) quartic Gauss-point gradients (fluid_solver.cpp): p = 2 u 3.67, v 3.49, p 3.62;
+// p = 3 u 4.94, v 5.09, p 4.04 (2026-12-21), see docs/validation/fluid.md, "MLS orders 2–3".
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -81,9 +81,15 @@ TEST(KovasznayMls, Degree2PressureHighOrderRhieChow) {
   EXPECT_GE(study(2).op, 2.7);
 }
 
-// Known failure (2026-12-17): fitted 3.41 with the high-order term (pairwise 4.74, 2.54, 3.36,
-// 3.45; 3.29 with the classical term); the boundary band dominates (order 3.5).
-TEST(KovasznayMls, DISABLED_Degree3PressureHighOrderRhieChow) {
+// It failed with cubic Gauss-point gradients (fitted 3.41, pairwise 4.74, 2.54, 3.36, 3.45): at
+// the one-sided wall and near-wall Gauss points a cubic fit's gradient is O(h^3) (no symmetric
+// cancellation), an O(h^2) momentum truncation error in the wall band; pressure L2 band /
+// interior on nx = 18, 24, 36: 3.53e-3, 1.29e-3, 3.09e-4 / 9.48e-4, 5.22e-4, 1.49e-4
+// (DISABLED_PressureErrorByRegion). With quartic Gauss-point gradients (fluid_solver.cpp):
+// fitted 4.04 (L2 p 2.85e-3, 8.86e-4, 1.73e-4 on nx = 18, 24, 36; pairwise 4.05, 4.03). Tried
+// before that, each failing a gate: cubic on tie-complete stencils 3.42; plus the eta = 4/3 jump
+// term p 3.76 but u 3.45 (the jump of cubic side values is O(h^3) at the walls).
+TEST(KovasznayMls, Degree3PressureHighOrderRhieChow) {
   EXPECT_GE(study(3).op, 3.7);
 }
 
@@ -192,7 +198,9 @@ TEST(KovasznayMls, Degree2SteadyStateIndependentOfDt) {
 }
 
 // Diagnostic (prints only): where the p >= 2 pressure error sits, boundary band (two cell layers)
-// against the interior, on nx = 18, 24, 36.
+// against the interior, on nx = 18, 24, 36. p = 3 with quartic Gauss-point gradients (2026-12-21):
+// band 2.62e-3, 7.04e-4, 1.10e-4 (pairwise 4.57, 4.58), interior 1.14e-3, 5.33e-4, 1.30e-4
+// (2.64, 3.48); with cubic ones the band was 3.53e-3, 1.29e-3, 3.09e-4 (3.50, 3.52).
 TEST(KovasznayMls, DISABLED_PressureErrorByRegion) {
   for (const int order : {2, 3}) {
     for (const Index nx : {18, 24, 36}) {
