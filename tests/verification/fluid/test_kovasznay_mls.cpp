@@ -9,7 +9,7 @@
 // Measured (2026-12-17, high-order term, quadratic / cubic viscous Gauss-point gradients):
 // p = 2 u 2.83, v 3.12, p 2.38; p = 3 u 4.42, v 4.97, p 3.41. Since then p = 2 takes cubic and
 // p = 3 (2D) quartic Gauss-point gradients (fluid_solver.cpp): p = 2 u 3.67, v 3.49, p 3.62;
-// p = 3 u 4.94, v 5.09, p 4.04 (2026-12-21), see docs/validation/fluid.md, "MLS orders 2–3".
+// p = 3 u 4.93, v 5.13, p 4.07 (2026-12-21), see docs/validation/fluid.md, "MLS orders 2–3".
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -86,7 +86,7 @@ TEST(KovasznayMls, Degree2PressureHighOrderRhieChow) {
 // cancellation), an O(h^2) momentum truncation error in the wall band; pressure L2 band /
 // interior on nx = 18, 24, 36: 3.53e-3, 1.29e-3, 3.09e-4 / 9.48e-4, 5.22e-4, 1.49e-4
 // (DISABLED_PressureErrorByRegion). With quartic Gauss-point gradients (fluid_solver.cpp):
-// fitted 4.04 (L2 p 2.85e-3, 8.86e-4, 1.73e-4 on nx = 18, 24, 36; pairwise 4.05, 4.03). Tried
+// fitted 4.07 (L2 p 2.85e-3, 8.83e-4, 1.70e-4 on nx = 18, 24, 36; pairwise 4.08, 4.07). Tried
 // before that, each failing a gate: cubic on tie-complete stencils 3.42; plus the eta = 4/3 jump
 // term p 3.76 but u 3.45 (the jump of cubic side values is O(h^3) at the walls).
 TEST(KovasznayMls, Degree3PressureHighOrderRhieChow) {
@@ -199,8 +199,8 @@ TEST(KovasznayMls, Degree2SteadyStateIndependentOfDt) {
 
 // Diagnostic (prints only): where the p >= 2 pressure error sits, boundary band (two cell layers)
 // against the interior, on nx = 18, 24, 36. p = 3 with quartic Gauss-point gradients (2026-12-21):
-// band 2.62e-3, 7.04e-4, 1.10e-4 (pairwise 4.57, 4.58), interior 1.14e-3, 5.33e-4, 1.30e-4
-// (2.64, 3.48); with cubic ones the band was 3.53e-3, 1.29e-3, 3.09e-4 (3.50, 3.52).
+// band 2.62e-3, 7.04e-4, 1.10e-4 (pairwise 4.56, 4.59), interior 1.14e-3, 5.33e-4, 1.30e-4
+// (2.63, 3.49); with cubic ones the band was 3.53e-3, 1.29e-3, 3.09e-4 (3.50, 3.52).
 TEST(KovasznayMls, DISABLED_PressureErrorByRegion) {
   for (const int order : {2, 3}) {
     for (const Index nx : {18, 24, 36}) {
