@@ -83,7 +83,7 @@ void FluidSolver::ensure_operators() {
     }
     grad_p_op_ = std::make_unique<MlsFaceIntegralGradient>(*mesh_, mo, p_mask);
     mls_u_ = std::make_unique<MlsFaceReconstruction>(*mesh_, mo, velocity_dirichlet_mask(b));
-    mls_flux_ = std::make_unique<MlsFluxCorrection>(*mesh_, mo);
+    mls_flux_ = std::make_unique<MlsFluxCorrection>(*mesh_, mo, velocity_dirichlet_mask(b));
   }
   operators_dirty_ = false;
 }

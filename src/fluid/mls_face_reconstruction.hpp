@@ -108,6 +108,14 @@ class MlsFaceReconstruction {
   // field.size() == n_columns().
   Real value_left(Index q, std::span<const Real> field) const { return dot(left_, q, field); }
   Real value_right(Index q, std::span<const Real> field) const { return dot(right_, q, field); }
+  // The side values of the jump term: of the gradient degree when it has its own side rows
+  // (p < gradient_degree <= 3 and eta > 0, see jump_high_), else the degree-p ones above.
+  Real high_value_left(Index q, std::span<const Real> field) const {
+    return dot(jump_high_ ? jump_left_ : left_, q, field);
+  }
+  Real high_value_right(Index q, std::span<const Real> field) const {
+    return dot(jump_high_ ? jump_right_ : right_, q, field);
+  }
   // Damped gradient (see above); mls_gradient: the MLS part alone.
   Vec3 gradient(Index q, std::span<const Real> field) const;
   Vec3 mls_gradient(Index q, std::span<const Real> field) const;

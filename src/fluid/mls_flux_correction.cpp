@@ -1,5 +1,7 @@
 #include "fluid/mls_flux_correction.hpp"
 
+#include <array>
+
 namespace frazil::fluid {
 
 std::vector<Vec3> boundary_gauss_velocity(const mesh::Mesh& mesh, const mesh::FaceQuadrature& quad,
@@ -25,9 +27,12 @@ std::vector<Vec3> boundary_gauss_velocity(const mesh::Mesh& mesh, const mesh::Fa
 }
 
 MlsFluxCorrection::MlsFluxCorrection(const mesh::Mesh& mesh,
-                                     const MlsReconstructionOptions& options)
+                                     const MlsReconstructionOptions& options,
+                                     const std::vector<unsigned char>& dirichlet)
     : rec_(mesh, options,
-           std::vector<unsigned char>(static_cast<std::size_t>(mesh.n_boundary_faces()), 0)) {}
+           dirichlet.empty()
+               ? std::vector<unsigned char>(static_cast<std::size_t>(mesh.n_boundary_faces()), 0)
+               : dirichlet) {}
 
 void MlsFluxCorrection::apply(const mesh::Mesh& mesh, const FvGeometry& geom, Real density,
                               const MomentumSystem& sys, const VectorField& u,
@@ -50,6 +55,14 @@ void MlsFluxCorrection::correct(const mesh::Mesh& mesh, const FvGeometry& geom, 
   const Index ni = mesh.n_internal_faces();
   const int dim = mesh.dim();
   const auto& qd = rec_.quadrature();
+  const std::vector<Vec3> ub = boundary_gauss_velocity(mesh, qd, boundary, bcs, t);
+  const Index nc = mesh.n_cells();
+  std::array<std::vector<Real>, 3> field;
+  for (int i = 0; i < dim; ++i) {
+    field[i].assign(u[i].begin(), u[i].end());
+    field[i].resize(static_cast<std::size_t>(rec_.n_columns()));
+    for (Index e = 0; e < rec_.n_extra(); ++e) field[i][nc + e] = ub[rec_.extra_gauss(e)][i];
+  }
   for (Index f = 0; f < ni; ++f) {
     const Index P = mesh.owner(f), N = mesh.neighbour(f);
     const Real w = geom.weight[f];
@@ -58,7 +71,8 @@ void MlsFluxCorrection::correct(const mesh::Mesh& mesh, const FvGeometry& geom, 
     for (int i = 0; i < dim; ++i) {
       Real uq = 0.0;
       for (Index q = qd.offset[f]; q < qd.offset[f + 1]; ++q) {
-        uq += qd.weights[q] * 0.5 * (rec_.value_left(q, u[i]) + rec_.value_right(q, u[i]));
+        uq += qd.weights[q] * 0.5 *
+              (rec_.high_value_left(q, field[i]) + rec_.high_value_right(q, field[i]));
       }
       d += (uq - (w * u[i][P] + (1.0 - w) * u[i][N])) * s[i];
     }
@@ -71,7 +85,6 @@ void MlsFluxCorrection::correct(const mesh::Mesh& mesh, const FvGeometry& geom, 
     }
     flux[f] += density * kappa * d;
   }
-  const std::vector<Vec3> ub = boundary_gauss_velocity(mesh, qd, boundary, bcs, t);
   for (Index f = ni; f < mesh.n_faces(); ++f) {
     const auto fb = static_cast<std::size_t>(f - ni);
     if (boundary.velocity_kind[fb] != FaceVelocityBc::dirichlet) continue;

@@ -10,7 +10,16 @@
 //
 //   internal faces:   dF_f = rho kappa_f sum_G w_G [ (u_L(x_G) + u_R(x_G))/2 - (w u_P + (1-w) u_N)
 //   ] . S_f
-//                     u the current cell velocity (one-sided stencils at the boundary),
+//                     u the current cell velocity, the Dirichlet Gauss-point velocities as extra
+//                     stencil nodes (FluidSolver passes the velocity Dirichlet mask), u_L, u_R
+//                     the side values of the jump term (MlsFaceReconstruction::high_value_left:
+//                     cubic for p = 2, degree p otherwise). Why cubic for p = 2: next to a wall
+//                     the stencils are one-sided, so the O(h^3) error of quadratic side values
+//                     does not cancel between the two sides of a face, and continuity of a wall
+//                     cell (whose wall flux is exact) closes that O(h^3) face-velocity defect
+//                     with an O(h^2) pressure jump, an O(h) wall-cell grad p error: the 3D
+//                     Ethier–Steinman p = 2 pressure order was 2.55 (wall layer), 3.6 with cubic
+//                     values (docs/validation/fluid.md, 3D manufactured solution);
 //                     kappa_f = (alpha a~_f - beta0 (rho V/dt)_f)/a~_f = a0_f/a~_f as for the
 //                     skewness term of rhie_chow.hpp. With the defect form of rhie_chow.cpp
 //                     (memory terms (1 - alpha) delta^(m-1) + c_f beta delta^n) a flux added
@@ -50,7 +59,9 @@ std::vector<Vec3> boundary_gauss_velocity(const mesh::Mesh& mesh, const mesh::Fa
 
 class MlsFluxCorrection {
  public:
-  MlsFluxCorrection(const mesh::Mesh& mesh, const MlsReconstructionOptions& options);
+  // dirichlet (empty: none): boundary faces whose Gauss-point velocities join the stencils.
+  MlsFluxCorrection(const mesh::Mesh& mesh, const MlsReconstructionOptions& options,
+                    const std::vector<unsigned char>& dirichlet = {});
 
   // flux[f] += dF_f (see above). u: cell velocity; sys: the momentum system of the iteration
   // (relaxation, a~ and time coefficients for kappa_f).
@@ -67,7 +78,7 @@ class MlsFluxCorrection {
                const MomentumSystem* sys, const VectorField& u, const BoundaryFaceData& boundary,
                const BoundaryConditions* bcs, Real t, std::vector<Real>& flux) const;
 
-  MlsFaceReconstruction rec_;  // no Dirichlet nodes: h has no boundary value
+  MlsFaceReconstruction rec_;  // with the velocity Dirichlet nodes (constructor mask)
 };
 
 }  // namespace frazil::fluid
