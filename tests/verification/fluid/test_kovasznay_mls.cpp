@@ -9,7 +9,10 @@
 // Measured (2026-12-17, high-order term, quadratic / cubic viscous Gauss-point gradients):
 // p = 2 u 2.83, v 3.12, p 2.38; p = 3 u 4.42, v 4.97, p 3.41. Since then p = 2 takes cubic and
 // p = 3 (2D) quartic Gauss-point gradients (fluid_solver.cpp): p = 2 u 3.67, v 3.49, p 3.62;
-// p = 3 u 4.93, v 5.13, p 4.07 (2026-12-21), see docs/validation/fluid.md, "MLS orders 2–3".
+// p = 3 u 4.93, v 5.13, p 4.07 (2026-12-21); with the Gauss-point face velocities from the jump
+// term's side values and the wall nodes (mls_flux_correction.hpp): p = 2 u 3.71, v 3.69, p 3.72;
+// p = 3 u 4.87, v 5.11, p 4.08 (L2 p 2.89e-3, 8.89e-4, 1.71e-4 on nx = 18, 24, 36). See
+// docs/validation/fluid.md, "MLS orders 2–3".
 #include <gtest/gtest.h>
 
 #include <algorithm>

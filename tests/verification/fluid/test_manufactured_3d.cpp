@@ -238,17 +238,33 @@ TEST(EthierSteinman3d, DISABLED_Order1TetsSecondOrder) {
 // MLS degree 2 on hexes. Before session 5 SIMPLE did not converge on 16^3 (residual growing after
 // 300 iterations). With the cubic viscous Gauss-point gradients of p = 2 and the high-order
 // Rhie-Chow term: 8^3, 12^3, 16^3 converge in 36, 49, 78 iterations (60 s user time), L2 |u|
-// 3.18e-3, 8.27e-4, 3.12e-4 (pairwise 3.32, 3.38).
+// 3.18e-3, 8.27e-4, 3.12e-4 (pairwise 3.32, 3.38). With the Gauss-point face velocities from
+// cubic side values and the wall nodes (mls_flux_correction.hpp, 2026-12-21): 2.42e-3, 4.99e-4,
+// 1.58e-4 (pairwise 3.89, 4.00; fitted 3.93).
 TEST(EthierSteinman3d, Order2HexesThirdOrderVelocity) {
   EXPECT_GE(study(false, 2, {8, 12, 16}).ov, 2.7);
 }
 
-// Known failure (2026-12-17, session 5): the pressure gate of the high-order Rhie-Chow term
-// (method.md §1.12). L2 p 2.70e-2, 8.34e-3, 3.93e-3, 1.42e-3 on 8^3 ... 24^3: pairwise 2.90, 2.62,
-// 2.51, fitted on 12-24 2.55; the wall cell layer dominates (rms wall grad p error 0.29 ... 0.089
-// against 0.045 ... 0.006 in the core). 24^3 alone takes 210 s.
-TEST(EthierSteinman3d, DISABLED_Order2HexesPressureHighOrderRhieChow) {
-  EXPECT_GE(study(false, 2, kHexLevels).op, 2.7);
+// The pressure gate of the high-order Rhie-Chow term (method.md §1.12), on the velocity test's
+// meshes (the same cached study: no extra run time). It failed (session 5): L2 p 2.70e-2,
+// 8.34e-3, 3.93e-3, 1.42e-3 on 8^3 ... 24^3, pairwise 2.90, 2.62, 2.51, fitted on 12-24 2.55; the
+// wall cell layer carried it, rms wall grad p error 0.29, 0.17, 0.13, 0.089 (order ~1) against
+// 0.045 ... 0.006 in the core. Cause: next to a wall the quadratic side values of the Gauss-point
+// face velocity are one-sided, their O(h^3) error does not cancel between the two sides of the
+// face, and the wall cell (exact wall flux) closes that continuity defect with an O(h^2) pressure
+// jump. With cubic side values and the wall nodes (mls_flux_correction.hpp, 2026-12-21): L2 p
+// 2.47e-2, 5.79e-3, 2.01e-3, 4.48e-4 (pairwise 3.58, 3.68, 3.70; fitted 8-16 3.62, 12-24 3.69,
+// DISABLED_Order2HexesStudyTo24), rms wall grad p error 0.29, 0.13, 0.067, 0.027 (order 2.2).
+TEST(EthierSteinman3d, Order2HexesPressureHighOrderRhieChow) {
+  EXPECT_GE(study(false, 2, {8, 12, 16}).op, 2.7);
+}
+
+// The four-mesh study of method.md §1.12 (fit on 12, 16, 24): 24^3 alone takes 210 s on one idle
+// core, too long for the suite. Measured 2026-12-21: velocity 3.95, pressure 3.69.
+TEST(EthierSteinman3d, DISABLED_Order2HexesStudyTo24) {
+  const Study& s = study(false, 2, kHexLevels);
+  EXPECT_GE(s.ov, 2.7);
+  EXPECT_GE(s.op, 2.7);
 }
 
 }  // namespace
