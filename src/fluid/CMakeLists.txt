@@ -16,5 +16,6 @@ add_library(frazil_fluid
   pump_curve_inlet.cpp
   rhie_chow.cpp
   simple_solver.cpp
+  sink_consistent_gradient.cpp
 )
 target_link_libraries(frazil_fluid PUBLIC frazil_core frazil_mesh frazil_linalg frazil_mls PRIVATE frazil_options)

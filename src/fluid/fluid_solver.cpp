@@ -8,6 +8,7 @@
 #include "fluid/mls_flux_correction.hpp"
 #include "fluid/mls_gradient.hpp"
 #include "fluid/pressure_corrector.hpp"
+#include "fluid/sink_consistent_gradient.hpp"
 
 namespace frazil::fluid {
 
@@ -60,6 +61,7 @@ void FluidSolver::ensure_operators() {
   grad_u_op_ = std::make_unique<LeastSquaresGradient>(*mesh_, u_mask);
   auto grad_p_ls = std::make_unique<LeastSquaresGradient>(*mesh_, p_mask);
   if (porous_jump_) porous_jump_->bind_gradient(*grad_p_ls);
+  grad_p_ls_ = grad_p_ls.get();
   grad_p_op_ = std::move(grad_p_ls);
   if (params_.order >= 2) {  // MLS degree p: method.md §1.7-1.10, mls_gradient.hpp
     MlsReconstructionOptions mo;
@@ -73,6 +75,7 @@ void FluidSolver::ensure_operators() {
       mo.complete_ties = true;
       mo.gradient_damping = 4.0 / 3.0;
     }
+    grad_p_ls_ = nullptr;
     grad_p_op_ = std::make_unique<MlsFaceIntegralGradient>(*mesh_, mo, p_mask);
     mls_u_ = std::make_unique<MlsFaceReconstruction>(*mesh_, mo, velocity_dirichlet_mask(b));
     mls_flux_ = std::make_unique<MlsFluxCorrection>(*mesh_, mo);
@@ -280,6 +283,17 @@ MomentumReport FluidSolver::predict_momentum(const TimeDiscretisation& td, Real 
   in.bcs = &bcs_;
   in.boundary_time = state_.time + td.dt;
   assemble_momentum(in, momentum_);
+  if (grad_p_ls_ != nullptr) {
+    // Porous-sink jumps: the fit of grad p and grad p' with the jump factors of this system
+    // (sink_consistent_gradient.hpp); unchanged (theta empty) without a jump.
+    std::vector<Real> theta =
+        sink_consistent_scale(*grad_p_ls_, momentum_.a_tilde, momentum_.porous_sink);
+    if (!theta.empty() || sink_scaled_) {
+      sink_scaled_ = !theta.empty();
+      grad_p_ls_->set_entry_scale(std::move(theta));
+      update_pressure_gradient();
+    }
+  }
   return solve_momentum(*mesh_, momentum_, state_.grad_p, state_.boundary.velocity,
                         *momentum_solver_, momentum_work_, state_.u);
 }

@@ -176,6 +176,7 @@ void LeastSquaresGradient::apply(std::span<const Real> cell_values,
                                  std::span<const Real> boundary_values,
                                  std::span<Vec3> grad) const {
   const auto nc = static_cast<Index>(offset_.size()) - 1;
+  const bool scaled = !scale_.empty();
 #pragma omp parallel for schedule(static) if (nc > 50000)
   for (Index c = 0; c < nc; ++c) {
     const Real phi = cell_values[c];
@@ -184,7 +185,7 @@ void LeastSquaresGradient::apply(std::span<const Real> cell_values,
       const Index s = source_[k];
       const Real other =
           s >= 0 ? cell_values[s] : boundary_values[static_cast<std::size_t>(-s - 1)];
-      g += coeff_[k] * (other - phi);
+      g += coeff_[k] * ((scaled ? scale_[k] : 1.0) * (other - phi));
     }
     grad[c] = g;
   }

@@ -43,11 +43,16 @@ class LeastSquaresGradient final : public GradientOperator {
   std::span<const Index> stencil_source() const { return source_; }
   std::span<const Vec3> stencil_coeff() const { return coeff_; }
 
+  // Per-entry factors theta_k on the stencil differences, grad_c = sum_k coeff[k] theta_k
+  // (phi_k - phi_c) (sink_consistent_gradient.hpp); empty = all 1 (the plain fit).
+  void set_entry_scale(std::vector<Real> theta) { scale_ = std::move(theta); }
+
  private:
   // Stencil entry: source >= 0 is a cell id, source < 0 is boundary face -(source + 1).
   std::vector<Index> offset_;
   std::vector<Index> source_;
   std::vector<Vec3> coeff_;
+  std::vector<Real> scale_;
 };
 
 // Gradient of a field at the centroid of boundary face f with the Dirichlet value phi_b, from its

@@ -115,12 +115,18 @@ TEST(PorousBlock, LayeredBlockPressureFollowsDarcyInBothLayers) {
     EXPECT_LE(b->worst_open, 0.01);
     EXPECT_LE(b->worst_shut, 0.01);
   }
-  // The block ends cost an O(dx^2) error in dp (the pressure jump at a face between a clear and
-  // a porous cell): it must shrink under refinement and be within 2 % at dx = Lb / 40.
-  const double e_coarse = std::abs(coarse.dp / coarse.dp_darcy - 1.0);
-  const double e_fine = std::abs(fine.dp / fine.dp_darcy - 1.0);
-  EXPECT_LT(e_fine, 0.5 * e_coarse);
-  EXPECT_LE(e_fine, 0.02);
+  // dp error. With the plain least-squares pressure gradient the block ends cost an O(dx^2)
+  // error (-2.49 % on 100 x 10, -0.91 % on 200 x 10): the clear cells next to the block took the
+  // block's steep pressure drop into their gradients. The sink-consistent gradient
+  // (sink_consistent_gradient.hpp) removes it; what is left is the shear of the open layer on the
+  // shut one through the two-point viscous flux across their interface, mu u_open / h_y per unit
+  // length against the Darcy resistance mu u_open H_open / K_open, i.e. dp / dp_Darcy - 1 =
+  // K_open / (h_y H_open) = 0.2 % (h_y = 0.01 on both meshes, so it does not shrink with dx).
+  // Gate: 2x that estimate (block ends included) on both meshes.
+  const double shear = 1e-6 / (0.01 * 0.05);
+  for (const LayeredBlock* b : {&coarse, &fine}) {
+    EXPECT_LE(std::abs(b->dp / b->dp_darcy - 1.0), 2.0 * shear);
+  }
 }
 
 }  // namespace
