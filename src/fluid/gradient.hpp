@@ -46,6 +46,7 @@ class LeastSquaresGradient final : public GradientOperator {
   // Per-entry factors theta_k on the stencil differences, grad_c = sum_k coeff[k] theta_k
   // (phi_k - phi_c) (sink_consistent_gradient.hpp); empty = all 1 (the plain fit).
   void set_entry_scale(std::vector<Real> theta) { scale_ = std::move(theta); }
+  std::span<const Real> entry_scale() const { return scale_; }
 
  private:
   // Stencil entry: source >= 0 is a cell id, source < 0 is boundary face -(source + 1).

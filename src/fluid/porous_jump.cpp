@@ -142,6 +142,7 @@ void PorousJump::bind_gradient(const LeastSquaresGradient& op) {
     const Index so = side_[m.owner(faces_[slot])], sn = side_[m.neighbour(faces_[slot])];
     return (so == a && sn == b) || (so == b && sn == a);
   };
+  op_ = &op;
   crossings_.clear();
   slot_.clear();
   weight_.clear();
@@ -177,7 +178,7 @@ void PorousJump::bind_gradient(const LeastSquaresGradient& op) {
       }
       std::sort(cand.begin(), cand.end());
       cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
-      Crossing x{c, coeff[k], static_cast<Index>(slot_.size()), 0};
+      Crossing x{c, k, coeff[k], static_cast<Index>(slot_.size()), 0};
       fit_jump_at(xs, cand, sc);
       x.end = static_cast<Index>(slot_.size());
       crossings_.push_back(x);
@@ -240,9 +241,11 @@ void PorousJump::fit_jump_at(const Vec3& xs, const std::vector<Index>& cand, Ind
 
 void PorousJump::add_to_gradient(std::span<const Real> jumps, std::span<Vec3> grad) const {
   // grad_c = sum_k coeff_k (phi_k - phi_c) with phi_k -> phi_k + sign J(x_k) (k across the zone).
+  const std::span<const Real> theta = op_ != nullptr ? op_->entry_scale() : std::span<const Real>{};
   for (const Crossing& x : crossings_) {
     Real j = 0.0;
     for (Index q = x.begin; q < x.end; ++q) j += weight_[q] * jumps[slot_[q]];
+    if (!theta.empty()) j *= theta[static_cast<std::size_t>(x.entry)];
     grad[x.cell] += x.coeff * j;
   }
 }

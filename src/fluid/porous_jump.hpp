@@ -104,13 +104,15 @@ class PorousJump {
                            FaceFluxPrediction& pred) const;
 
   // Step 2 above: the stencil entries of `op` that cross the zone (call again whenever the
-  // operator is rebuilt); then grad[c] += coeff (+-J) for jumps in faces() order.
+  // operator is rebuilt); then grad[c] += theta coeff (+-J) for jumps in faces() order, theta the
+  // operator's entry factor (1 unless it carries sink-jump factors, sink_consistent_gradient.hpp).
   void bind_gradient(const LeastSquaresGradient& op);
   void add_to_gradient(std::span<const Real> jumps, std::span<Vec3> grad) const;
 
  private:
   struct Crossing {
     Index cell;
+    Index entry;  // the stencil entry of op (for its factor theta)
     Vec3 coeff;
     Index begin, end;  // J(x_k) (signed for this cell's side) = sum weight_[q] J[slot_[q]]
   };
@@ -122,6 +124,7 @@ class PorousJump {
   Real viscosity_, density_;
   std::vector<Index> side_;  // connected component of each cell without the zone faces
   std::vector<Crossing> crossings_;
+  const LeastSquaresGradient* op_ = nullptr;  // the bound operator
   std::vector<Index> slot_;
   std::vector<Real> weight_;
 };
