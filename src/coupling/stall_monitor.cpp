@@ -20,6 +20,33 @@ StallMonitor::StallMonitor(const StallLimits& limits) : limits_(limits) {
   limits_.validate();
 }
 
+void StallMonitor::check_runaway(const CoupledStepReport& s, Real residual, Real limit) {
+  if (s.fluid_converged) {
+    growth_run_ = 0;
+    previous_residual_ = 0;
+    return;
+  }
+  if (previous_residual_ > 0 && residual > previous_residual_) {
+    if (growth_run_++ == 0) {
+      growth_start_residual_ = previous_residual_;
+      growth_start_time_ = s.time;
+    }
+  } else {
+    growth_run_ = 0;
+  }
+  previous_residual_ = residual;
+  if (growth_run_ >= kRunawaySteps && residual > limit &&
+      residual >= kRunawayGrowth * growth_start_residual_)
+    throw RunError(fmt::format(
+        "runaway stopped at t = {:.6g} s: the largest normalised SIMPLE residual grew at each of "
+        "{} consecutive unconverged steps since t = {:.6g} s, from {:.3g} to {:.3g} (x{:.3g}, "
+        "limit x{:.3g}; stall limit {:.3g} = coupling.stall_residual_factor x "
+        "fluid.outer_tolerance); the coupled solution is diverging (results kept up to this "
+        "step)",
+        s.time, growth_run_, growth_start_time_, growth_start_residual_, residual,
+        residual / growth_start_residual_, kRunawayGrowth, limit));
+}
+
 void StallMonitor::check(const CoupledStepReport& s) {
   if (limits_.steps == 0) return;
   const Real residual = std::max({s.residual_u, s.residual_v, s.residual_w, s.residual_continuity});
@@ -31,6 +58,7 @@ void StallMonitor::check(const CoupledStepReport& s) {
   } else {
     fluid_run_ = 0;
   }
+  check_runaway(s, residual, limit);
   if (!s.contacts_converged) {
     if (contact_run_++ == 0) contact_first_time_ = s.time;
   } else {

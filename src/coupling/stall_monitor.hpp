@@ -10,6 +10,12 @@
 // `steps` consecutive stalled steps of one kind stop the run: check() throws frazil::RunError
 // naming the quantity, its value and the limit. 0 steps: never stop.
 //
+// A runaway stops the run at once: kRunawaySteps consecutive unconverged steps whose largest
+// residual grows at every step, by kRunawayGrowth in all, to above the stall limit. Why: the paper
+// mode's coupled blow-ups (docs/validation/coupling.md §7.1, session 6) start from converged steps
+// and grow ~10x per time step (continuity 3.4e-5, 1.6e-4, 1.2e-3, 7.2e-3, then Δp 1.85 GPa and a
+// hung particle step two steps later), far quicker than the 50 stalled steps of the default.
+//
 // Why a residual factor and not the cap alone (docs/validation/coupling.md §7.1): the consistent
 // mode's demo ends SIMPLE at its 20-iteration cap in 758 consecutive late steps, but its largest
 // residual there stays below 2 x outer_tolerance (it converges slowly); the runaway paper mode sits
@@ -32,16 +38,25 @@ struct StallLimits {
 
 class StallMonitor {
  public:
+  static constexpr int kRunawaySteps = 3;        // consecutive growing unconverged steps
+  static constexpr Real kRunawayGrowth = 100.0;  // residual growth over the run of such steps
+
   explicit StallMonitor(const StallLimits& limits);
-  // Counts the step; throws RunError on the limits.steps-th consecutive stalled step.
+  // Counts the step; throws RunError on the limits.steps-th consecutive stalled step or on a
+  // runaway (limits.steps = 0 disables both).
   void check(const CoupledStepReport& step);
   int fluid_stalled() const { return fluid_run_; }      // current consecutive count
   int contact_stalled() const { return contact_run_; }  // current consecutive count
+  int fluid_growing() const { return growth_run_; }     // current run of growing residuals
 
  private:
+  void check_runaway(const CoupledStepReport& s, Real residual, Real limit);
   StallLimits limits_;
   int fluid_run_ = 0, contact_run_ = 0;
   Real fluid_first_time_ = 0, contact_first_time_ = 0;
+  int growth_run_ = 0;          // consecutive unconverged steps, residual growing
+  Real previous_residual_ = 0;  // largest residual of the last unconverged step
+  Real growth_start_residual_ = 0, growth_start_time_ = 0;  // the step before the run
 };
 
 }  // namespace frazil::coupling

@@ -42,8 +42,10 @@ void declare_coupling(config::Schema& schema) {
           "Stop the run (exit code 1, results kept up to that step) after this many consecutive "
           "stalled steps: SIMPLE ended at fluid.max_outer_iterations with a normalised residual "
           "above stall_residual_factor x fluid.outer_tolerance, or the contact solver ended at "
-          "its iteration cap unconverged. 0: never stop. The default lets the consistent demo's "
-          "slow late steps (758 consecutive steps at the cap, residuals < 2 x tolerance) run.");
+          "its iteration cap unconverged. A runaway stops the run at once: 3 consecutive "
+          "unconverged steps whose largest residual grows at each step, by 100x in all, to above "
+          "that limit. 0: never stop. The default lets the consistent demo's slow late steps "
+          "(758 consecutive steps at the cap, residuals < 2 x tolerance) run.");
   s.real("stall_residual_factor", "-")
       .min(1.0)
       .default_value(10.0)

@@ -3,6 +3,8 @@
 // residual_factor x outer_tolerance, or the contact solver unconverged. A run converging slowly
 // (at the cap, residual just above the tolerance, as the consistent demo's late steps) is not
 // stopped; one good step resets the count; the message names the quantity, value and limit.
+// A runaway (3 consecutive unconverged steps with a growing residual, x100 in all, above the
+// stall limit) stops the run at once.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -85,6 +87,49 @@ TEST(StallMonitor, UnconvergedContactsStopTheRunToo) {
     EXPECT_NE(what.find("contact solver"), std::string::npos) << what;
     EXPECT_NE(what.find("16000 iterations"), std::string::npos) << what;
   }
+}
+
+// The paper mode's coupled blow-up of docs/validation/coupling.md §7.1 (session 6): continuity
+// at the cap 3.4e-5, 1.6e-4, 1.2e-3, 7.2e-3 in four steps, two steps before Δp reached 1.85 GPa
+// and the particle step hung. The 50-step stall count would not see it; the runaway rule stops
+// the run on the fourth step.
+TEST(StallMonitor, ARunawayResidualStopsTheRunAtOnce) {
+  StallMonitor m(limits(50));
+  m.check(fluid_step(1.800, 20, 3.4e-5));
+  m.check(fluid_step(1.801, 20, 1.6e-4));
+  m.check(fluid_step(1.802, 20, 1.2e-3));
+  EXPECT_EQ(m.fluid_growing(), 2);
+  try {
+    m.check(fluid_step(1.803, 20, 7.2e-3));
+    FAIL() << "the third growing step (x212 in all) must stop the run";
+  } catch (const RunError& e) {
+    const std::string what = e.what();
+    for (const char* part : {"runaway", "t = 1.803 s", "since t = 1.801 s", "3.4e-05", "0.0072"})
+      EXPECT_NE(what.find(part), std::string::npos) << part << " not in: " << what;
+  }
+}
+
+TEST(StallMonitor, GrowthBelowTheFactorOrBrokenByAFallOrAGoodStepIsNotARunaway) {
+  StallMonitor m(limits(50));
+  // x2 per step over three steps: x8 < x100.
+  for (Real rc : {2e-4, 4e-4, 8e-4, 1.6e-3}) EXPECT_NO_THROW(m.check(fluid_step(0.1, 20, rc)));
+  EXPECT_EQ(m.fluid_growing(), 3);
+  // A fall resets the run even when the overall growth is large.
+  StallMonitor f(limits(50));
+  for (Real rc : {3e-5, 3e-4, 3e-3, 1e-3, 1e-1}) EXPECT_NO_THROW(f.check(fluid_step(0.1, 20, rc)));
+  EXPECT_EQ(f.fluid_growing(), 1);
+  // A converged step resets it too.
+  StallMonitor g(limits(50));
+  for (Real rc : {3e-5, 3e-4, 9e-6, 3e-3, 3e-2}) EXPECT_NO_THROW(g.check(fluid_step(0.1, 20, rc)));
+  EXPECT_EQ(g.fluid_growing(), 1);
+  // Growth that stays below the stall limit (10 x 1e-5) is slow convergence, not a runaway.
+  StallMonitor h(limits(50));
+  for (Real rc : {1.0e-7, 1e-6, 1e-5, 9e-5}) {
+    CoupledStepReport r = fluid_step(0.1, 20, rc);
+    r.fluid_converged = false;
+    EXPECT_NO_THROW(h.check(r));
+  }
+  EXPECT_EQ(h.fluid_growing(), 3);
 }
 
 TEST(StallMonitor, ZeroStepsNeverStopsAndBadLimitsAreInputErrors) {
