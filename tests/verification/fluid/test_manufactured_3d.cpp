@@ -22,9 +22,11 @@
 //   tets, order 1: velocity 2.02 passes, pressure fails (DISABLED_): 0.36 without face-velocity
 //     corrections, 1.41 with the skewness term, 1.50 with the Hermite term as well. SIMPLE
 //     converges on tets only because the test removes the net boundary flux of the face-centroid
-//     data (below); that uniform O(h^2) normal velocity is itself a wall-cell continuity defect.
+//     data (below). That uniform O(h^2) normal velocity is not what caps the pressure, nor is the
+//     face-centroid data: see the diagnosis (2026-12-21) above DISABLED_Order1TetsSecondOrder.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -43,6 +45,7 @@ using testing::EthierSteinman;
 struct Errors {
   double h = 0, u[3] = {0, 0, 0}, vel = 0, p = 0;
   double p_wall = 0;       // L2 pressure error over the wall-adjacent cells
+  double p_osc = 0;        // L2 of the pressure error minus its mean over each hex (tets)
   double gradp_wall = 0;   // rms |grad p - grad P| (centroid) over the wall-adjacent cells
   double gradp_inner = 0;  // the same over the cells at least 3 layers from the walls
   int iterations = 0;
@@ -131,6 +134,26 @@ Errors run(Index n, bool tets, int order) {
       ++ni;
     }
   }
+  // Split of the pressure error on tets: the mean over the 6 tets of each hex (smooth part)
+  // and the rest (the within-hex oscillation; 0 on hexes).
+  std::map<std::tuple<int, int, int>, std::pair<double, double>> hex_mean;
+  auto hex_of = [hx](const Vec3& x) {
+    return std::make_tuple(static_cast<int>(std::floor((x.x() + 1.0) / hx)),
+                           static_cast<int>(std::floor((x.y() + 1.0) / hx)),
+                           static_cast<int>(std::floor((x.z() + 1.0) / hx)));
+  };
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    auto& hm = hex_mean[hex_of(m.cell_centroid(c))];
+    hm.first += m.cell_volume(c) * (s.pressure()[c] - ex.p[c] - shift);
+    hm.second += m.cell_volume(c);
+  }
+  double so = 0;
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    const auto& hm = hex_mean.at(hex_of(m.cell_centroid(c)));
+    const double osc = s.pressure()[c] - ex.p[c] - shift - hm.first / hm.second;
+    so += osc * osc * m.cell_volume(c);
+  }
+  e.p_osc = std::sqrt(so / vol);
   e.p_wall = std::sqrt(sp / vw);
   e.gradp_wall = std::sqrt(gw / nw);
   e.gradp_inner = ni > 0 ? std::sqrt(gi / ni) : 0.0;
@@ -156,9 +179,9 @@ const Study& study(bool tets, int order, const std::vector<Index>& ns) {
     EXPECT_TRUE(e.converged) << n << " residual " << e.residual;
     std::printf(
         "ethier-steinman %s p=%d n=%d h=%.4f L2 u=%.3e v=%.3e w=%.3e |u|=%.3e p=%.3e "
-        "(p wall layer %.3e; rms grad p error wall %.3e core %.3e) %d it, residual %.1e, "
-        "%.1f s\n",
-        tets ? "tet" : "hex", order, n, e.h, e.u[0], e.u[1], e.u[2], e.vel, e.p, e.p_wall,
+        "(p wall layer %.3e, within-hex part %.3e; rms grad p error wall %.3e core %.3e) %d it, "
+        "residual %.1e, %.1f s\n",
+        tets ? "tet" : "hex", order, n, e.h, e.u[0], e.u[1], e.u[2], e.vel, e.p, e.p_wall, e.p_osc,
         e.gradp_wall, e.gradp_inner, e.iterations, e.residual, e.seconds);
     s.h.push_back(e.h);
     s.vel.push_back(e.vel);
@@ -214,6 +237,37 @@ TEST(EthierSteinman3d, CellRuleIntegratesCubics) {
   }
 }
 
+// The diagnosis of DISABLED_Order1TetsSecondOrder: the face-centroid flux rule sum_f u(x_f) . S_f
+// conserves mass per cell for the divergence-free quadratic u = (x^2, -2xy, 0) on a hex
+// (opposite faces cancel), not on the Kuhn tets: each of the six tets of the unit cube is off by
+// +-1/18 (exact rational arithmetic by hand: the centroid rule on the four faces; volume 1/6),
+// and the six still sum to the hex value 0.
+TEST(EthierSteinman3d, FaceCentroidFluxRuleOnTetsIsNotConservative) {
+  auto u = [](const Vec3& x) { return Vec3(x.x() * x.x(), -2.0 * x.x() * x.y(), 0.0); };
+  for (const bool tets : {false, true}) {
+    const mesh::Mesh m =
+        mesh::make_box_3d({Vec3(0, 0, 0), Vec3(1, 1, 1), 1, 1, 1, tets, std::nullopt});
+    std::vector<double> div(static_cast<std::size_t>(m.n_cells()), 0.0);
+    for (Index f = 0; f < m.n_faces(); ++f) {
+      const double q = u(m.face_centroid(f)).dot(m.face_area_vector(f));
+      div[m.owner(f)] += q;
+      if (f < m.n_internal_faces()) div[m.neighbour(f)] -= q;
+    }
+    double worst = 0.0, total = 0.0;
+    for (const double d : div) {
+      worst = std::max(worst, std::abs(d));
+      total += d;
+    }
+    EXPECT_EQ(m.n_cells(), tets ? 6 : 1);
+    EXPECT_NEAR(total, 0.0, 1e-14) << tets;
+    if (tets) {
+      for (const double d : div) EXPECT_NEAR(std::abs(d), 1.0 / 18.0, 1e-14);
+    } else {
+      EXPECT_LT(worst, 1e-14);
+    }
+  }
+}
+
 // One study for both hex gates (cached): fitted on 12, 16, 24.
 const std::vector<Index> kHexLevels{8, 12, 16, 24};
 
@@ -229,6 +283,40 @@ TEST(EthierSteinman3d, Order1HexesPressureSecondOrder) {
 // Known failure (2026-12-17): velocity order 2.02 on n = 4, 6, 8, 12 (6 n^3 tets), pressure L2
 // error 0.571, 0.341, 0.228, 0.121 (order 1.50 with the skewness and order-1 Hermite terms; 1.41
 // with the skewness term alone, 0.36 with neither); 32 s user time.
+//
+// Diagnosis (2026-12-21, issue #6; the printed diagnostics of study()). n = 4, 6, 8, 12:
+// - Not a wall layer alone: the wall-layer L2 is 0.602, 0.359, 0.241, 0.136, but the error is
+//   domain-wide. Split into the mean over the 6 tets of each hex and the rest: smooth part 0.510,
+//   0.304, 0.199, 0.099 (pairwise 8 -> 12 order 1.73), within-hex oscillation 0.258, 0.155,
+//   0.111, 0.070 (order 1.13, i.e. first order: the part that caps the fit). At n = 12 the mean
+//   error per cell layer rises smoothly from -0.022 at the wall to +0.093 in the centre. rms grad
+//   p error 0.95 (wall) and 0.09 (core) at n = 12; the least-squares gradient of the exact
+//   cell-averaged pressure is off by only 0.17 (wall) and 0.32 (core, linear fit on the
+//   point-symmetric interior stencil), so the wall error is in p, not in the gradient operator.
+// - Not the boundary data: the exact face-averaged velocity on every boundary face (3rd-degree
+//   face quadrature; net flux 7e-10 instead of 9e-3 at n = 12) makes it worse, pressure 1.36
+//   (velocity 1.79); face-averaging only the normal component, 1.37 (1.76). The face-centroid
+//   data is consistent with the face-centroid interior fluxes; the face mean is not.
+// - Cause: every interior Rhie–Chow flux is (after the skewness and Hermite terms) the centroid
+//   value rho u(x_f) . S, and on a tetrahedron the centroid rule does not conserve mass for
+//   quadratic fields: u = (x^2, -2xy, 0), div u = 0, gives sum_f u(x_f) . S_f = +-1/18 on each
+//   Kuhn tet of the unit cube (exact 0; FaceCentroidFluxRuleOnTetsIsNotConservative). The
+//   error 1/2 H : M_f (M_f the face's second moment) cancels between the opposite faces of a
+//   hex, not between the 4 differently shaped faces of a tet: an O(h^4) flux defect per cell, O(h)
+//   in continuity, which the Rhie–Chow pressure term (D_f ~ h^2/mu) absorbs with an O(mu h)
+//   within-hex pressure oscillation. The cell values are cell averages, another 1/2 H : M_c offset
+//   that differs between the six Kuhn tets.
+// - Experiment (not committed: it does not reach the gate): the face-mean term
+//   u_corr += 1/2 H_f : (M_f - w M_P - (1 - w) M_N) in rhie_chow.cpp (H the least-squares
+//   gradient of the least-squares velocity gradients, no boundary data; M_f, M_c exact face and
+//   cell second moments). Tets: p 0.581, 0.321, 0.205, 0.102, fitted 1.66 (velocity 2.02);
+//   oscillation 0.229, 0.111, 0.068, 0.035 (order 1.60 on 8 -> 12), wall grad p error 0.65 at
+//   n = 12; the smooth part, 0.534, 0.301, 0.194, 0.095 (1.75), now dominates. Hexes unchanged
+//   (velocity 2.08, pressure 1.81 on 12 ... 24). The face-mean part alone: 1.82, but only because
+//   the coarse errors grow (0.249 at n = 8, 0.119 at 12); with face-mean boundary data 1.67.
+//   Average-consistent least-squares fits (columns r r^T + M_j - M_P) change nothing (1.47):
+//   the interior fits are linear on point-symmetric stencils, where the moments pair up.
+// Next: the smooth, domain-wide part (finer meshes, n = 16: TETS16), with the face-mean term.
 TEST(EthierSteinman3d, DISABLED_Order1TetsSecondOrder) {
   const Study& s = study(true, 1, {4, 6, 8, 12});
   EXPECT_GE(s.ov, 1.7);
