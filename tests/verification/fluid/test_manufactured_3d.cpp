@@ -306,7 +306,7 @@ TEST(EthierSteinman3d, Order1HexesPressureSecondOrder) {
 //   in continuity, which the Rhie–Chow pressure term (D_f ~ h^2/mu) absorbs with an O(mu h)
 //   within-hex pressure oscillation. The cell values are cell averages, another 1/2 H : M_c offset
 //   that differs between the six Kuhn tets.
-// - Experiment (not committed: it does not reach the gate): the face-mean term
+// - Experiment (not committed: the gate passes only on finer meshes, below): the face-mean term
 //   u_corr += 1/2 H_f : (M_f - w M_P - (1 - w) M_N) in rhie_chow.cpp (H the least-squares
 //   gradient of the least-squares velocity gradients, no boundary data; M_f, M_c exact face and
 //   cell second moments). Tets: p 0.581, 0.321, 0.205, 0.102, fitted 1.66 (velocity 2.02);
@@ -316,7 +316,13 @@ TEST(EthierSteinman3d, Order1HexesPressureSecondOrder) {
 //   the coarse errors grow (0.249 at n = 8, 0.119 at 12); with face-mean boundary data 1.67.
 //   Average-consistent least-squares fits (columns r r^T + M_j - M_P) change nothing (1.47):
 //   the interior fits are linear on point-symmetric stencils, where the moments pair up.
-// Next: the smooth, domain-wide part (finer meshes, n = 16: TETS16), with the face-mean term.
+// - The same experiment on n = 8, 12, 16 (16: 24576 tets, 357 iterations, 500 s wall on the
+//   loaded machine): p 0.205, 0.102, 0.0606, fitted 1.76 (pairwise 1.73, 1.80), velocity 2.05;
+//   smooth part 0.194, 0.095, 0.056 (1.75, 1.84: towards 2), within-hex oscillation 0.068, 0.035,
+//   0.023 (1.60, 1.51: still below 2, probably the O(1) error of the least-squares Hessian of
+//   cell-average data). So the term is the needed ingredient, but the gate would pass only on
+//   finer (slower) meshes and the oscillation is not yet second order. The patch (env toggles
+//   FZ_FM=1 FZ_CA=1) is docs/notes/issue6-tets-face-mean-experiment.patch.
 TEST(EthierSteinman3d, DISABLED_Order1TetsSecondOrder) {
   const Study& s = study(true, 1, {4, 6, 8, 12});
   EXPECT_GE(s.ov, 1.7);
