@@ -311,8 +311,9 @@ TEST(EthierSteinman3d, Order1HexesPressureSecondOrder) {
 //   gradient of the least-squares velocity gradients, no boundary data; M_f, M_c exact face and
 //   cell second moments). Tets: p 0.581, 0.321, 0.205, 0.102, fitted 1.66 (velocity 2.02);
 //   oscillation 0.229, 0.111, 0.068, 0.035 (order 1.60 on 8 -> 12), wall grad p error 0.65 at
-//   n = 12; the smooth part, 0.534, 0.301, 0.194, 0.095 (1.75), now dominates. Hexes unchanged
-//   (velocity 2.08, pressure 1.81 on 12 ... 24). The face-mean part alone: 1.82, but only because
+//   n = 12; the smooth part, 0.534, 0.301, 0.194, 0.095 (1.75), now dominates. Hexes: orders
+//   unchanged (velocity 2.08, pressure 1.81 on 12 ... 24), p errors ~20 % larger (0.0111 on 24^3
+//   against 0.0092). The face-mean part alone: 1.82, but only because
 //   the coarse errors grow (0.249 at n = 8, 0.119 at 12); with face-mean boundary data 1.67.
 //   Average-consistent least-squares fits (columns r r^T + M_j - M_P) change nothing (1.47):
 //   the interior fits are linear on point-symmetric stencils, where the moments pair up.
