@@ -119,6 +119,9 @@ LeastSquaresGradient::LeastSquaresGradient(const mesh::Mesh& mesh,
     }
   };
   offset_.assign(1, 0);
+  // Alternates (one-ring linear fits of the two-ring cells), appended after the main entries.
+  std::vector<Index> alt_cell, alt_source;
+  std::vector<Vec3> alt_coeff;
   std::vector<Index> cells, faces, second;
   std::vector<Vec3> r, coeff;
   for (Index c = 0; c < nc; ++c) {
@@ -156,6 +159,13 @@ LeastSquaresGradient::LeastSquaresGradient(const mesh::Mesh& mesh,
       h = 0.0;
       for (const Vec3& rj : r) h = std::max(h, rj.norm());
       if (quadratic_coefficients(r, dim, h, qcoeff)) {
+        for (const Index n : second) alt_source.push_back(n);  // second: the one ring now
+        for (const Index f : mesh.cell_faces(c)) {
+          if (f >= ni && dirichlet[static_cast<std::size_t>(f - ni)] != 0)
+            alt_source.push_back(-(f - ni) - 1);
+        }
+        alt_coeff.insert(alt_coeff.end(), coeff.begin(), coeff.end());
+        alt_cell.resize(alt_source.size(), c);
         coeff = std::move(qcoeff);
       } else {  // fall back to the linear fit on the one-ring stencil
         std::swap(cells, second);
@@ -170,6 +180,28 @@ LeastSquaresGradient::LeastSquaresGradient(const mesh::Mesh& mesh,
     coeff_.insert(coeff_.end(), coeff.begin(), coeff.end());
     offset_.push_back(static_cast<Index>(source_.size()));
   }
+  // alt_offset_[c] .. alt_offset_[c + 1]: cell c's alternate entries (alt_cell is sorted by c).
+  alt_offset_.assign(static_cast<std::size_t>(nc) + 1, 0);
+  for (const Index c : alt_cell) ++alt_offset_[static_cast<std::size_t>(c) + 1];
+  alt_offset_[0] = offset_.back();
+  for (Index c = 0; c < nc; ++c) alt_offset_[c + 1] += alt_offset_[c];
+  source_.insert(source_.end(), alt_source.begin(), alt_source.end());
+  coeff_.insert(coeff_.end(), alt_coeff.begin(), alt_coeff.end());
+}
+
+void LeastSquaresGradient::set_entry_scale(std::vector<Real> theta) {
+  scale_ = std::move(theta);
+  use_alt_.clear();
+  if (scale_.empty()) return;
+  const auto nc = static_cast<Index>(offset_.size()) - 1;
+  for (Index c = 0; c < nc; ++c) {
+    if (alt_offset_[c + 1] == alt_offset_[c]) continue;
+    bool jump = false;
+    for (Index k = offset_[c]; k < offset_[c + 1] && !jump; ++k) jump = scale_[k] != 1.0;
+    if (!jump) continue;
+    if (use_alt_.empty()) use_alt_.assign(static_cast<std::size_t>(nc), 0);
+    use_alt_[c] = 1;
+  }
 }
 
 void LeastSquaresGradient::apply(std::span<const Real> cell_values,
@@ -180,8 +212,11 @@ void LeastSquaresGradient::apply(std::span<const Real> cell_values,
 #pragma omp parallel for schedule(static) if (nc > 50000)
   for (Index c = 0; c < nc; ++c) {
     const Real phi = cell_values[c];
+    const bool alt = uses_alternate(c);
+    const Index begin = alt ? alt_offset_[c] : offset_[c];
+    const Index end = alt ? alt_offset_[c + 1] : offset_[c + 1];
     Vec3 g = Vec3::Zero();
-    for (Index k = offset_[c]; k < offset_[c + 1]; ++k) {
+    for (Index k = begin; k < end; ++k) {
       const Index s = source_[k];
       const Real other =
           s >= 0 ? cell_values[s] : boundary_values[static_cast<std::size_t>(-s - 1)];

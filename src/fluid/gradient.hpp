@@ -8,8 +8,10 @@
 // Dirichlet, the boundary face centroid carrying the boundary value (method.md §1.6: Dirichlet
 // boundary nodes join the stencil, Neumann boundaries use the one-sided interior stencil):
 //   min_g  sum_j w_j (phi_j - phi_P - g . r_j)^2,  r_j = x_j - x_P,  w_j = 1/|r_j|^2.
-// Exact for linear fields on any mesh; second-order accurate on smooth meshes. The normal
-// matrices are inverted once; applying the operator is one pass over the stencil.
+// Exact for linear fields on any mesh; second-order accurate on smooth meshes. One-sided or skewed
+// stencils (wall cells) take a quadratic fit over two rings instead, and keep their one-ring
+// linear fit as an alternate for sink jumps (set_entry_scale). The normal matrices are inverted
+// once; applying the operator is one pass over the stencil.
 
 #include <span>
 #include <vector>
@@ -38,22 +40,33 @@ class LeastSquaresGradient final : public GradientOperator {
 
   // The stencil, for corrections linear in the stencil values (porous_jump.hpp adds a known
   // jump to the entries across a zone): cell c has entries k in [offset[c], offset[c + 1]),
-  // grad_c = sum_k coeff[k] (phi_k - phi_c), phi_k the value of source[k].
+  // grad_c = sum_k coeff[k] (phi_k - phi_c), phi_k the value of source[k]. Cells with a two-ring
+  // quadratic fit also have the entries [alternate_offset[c], alternate_offset[c + 1]) of their
+  // one-ring linear fit (an empty range for the others), stored after all the main entries.
   std::span<const Index> stencil_offset() const { return offset_; }
+  std::span<const Index> alternate_offset() const { return alt_offset_; }
   std::span<const Index> stencil_source() const { return source_; }
   std::span<const Vec3> stencil_coeff() const { return coeff_; }
 
-  // Per-entry factors theta_k on the stencil differences, grad_c = sum_k coeff[k] theta_k
-  // (phi_k - phi_c) (sink_consistent_gradient.hpp); empty = all 1 (the plain fit).
-  void set_entry_scale(std::vector<Real> theta) { scale_ = std::move(theta); }
+  // Per-entry factors theta_k on the stencil differences (main and alternate entries),
+  // grad_c = sum_k coeff[k] theta_k (phi_k - phi_c) (sink_consistent_gradient.hpp); empty = all
+  // 1 (the plain fit). A cell whose main stencil has a factor != 1 and that has an alternate
+  // uses the alternate: theta makes a fit exact for a Darcy profile across a sink jump only
+  // when each entry sees the jump half-way (one ring); a two-ring fit reaches cells across two
+  // or more jumps (a one-cell dense column), whose drops theta = 1 for the far cell ignores.
+  void set_entry_scale(std::vector<Real> theta);
   std::span<const Real> entry_scale() const { return scale_; }
+  // Whether cell c uses its alternate (one-ring linear) entries under the current factors.
+  bool uses_alternate(Index c) const { return !use_alt_.empty() && use_alt_[c] != 0; }
 
  private:
   // Stencil entry: source >= 0 is a cell id, source < 0 is boundary face -(source + 1).
   std::vector<Index> offset_;
   std::vector<Index> source_;
   std::vector<Vec3> coeff_;
+  std::vector<Index> alt_offset_;
   std::vector<Real> scale_;
+  std::vector<unsigned char> use_alt_;  // per cell; empty = no cell uses its alternate
 };
 
 // Gradient of a field at the centroid of boundary face f with the Dirichlet value phi_b, from its

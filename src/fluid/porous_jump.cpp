@@ -147,9 +147,10 @@ void PorousJump::bind_gradient(const LeastSquaresGradient& op) {
   slot_.clear();
   weight_.clear();
   std::vector<Index> cand;
-  for (Index c = 0; c + 1 < static_cast<Index>(offset.size()); ++c) {
+  const auto alternate = op.alternate_offset();
+  auto bind_entries = [&](Index c, Index begin, Index end, bool alt) {
     const Index sc = side_[c];
-    for (Index k = offset[c]; k < offset[c + 1]; ++k) {
+    for (Index k = begin; k < end; ++k) {
       const Index s = source[k];
       const Index fb = s >= 0 ? kInvalidIndex : ni + (-s - 1);
       const Index ss = s >= 0 ? side_[s] : side_[m.owner(fb)];
@@ -178,11 +179,15 @@ void PorousJump::bind_gradient(const LeastSquaresGradient& op) {
       }
       std::sort(cand.begin(), cand.end());
       cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
-      Crossing x{c, k, coeff[k], static_cast<Index>(slot_.size()), 0};
+      Crossing x{c, k, coeff[k], static_cast<Index>(slot_.size()), 0, alt};
       fit_jump_at(xs, cand, sc);
       x.end = static_cast<Index>(slot_.size());
       crossings_.push_back(x);
     }
+  };
+  for (Index c = 0; c + 1 < static_cast<Index>(offset.size()); ++c) {
+    bind_entries(c, offset[c], offset[c + 1], false);
+    bind_entries(c, alternate[c], alternate[c + 1], true);
   }
 }
 
@@ -243,6 +248,7 @@ void PorousJump::add_to_gradient(std::span<const Real> jumps, std::span<Vec3> gr
   // grad_c = sum_k coeff_k (phi_k - phi_c) with phi_k -> phi_k + sign J(x_k) (k across the zone).
   const std::span<const Real> theta = op_ != nullptr ? op_->entry_scale() : std::span<const Real>{};
   for (const Crossing& x : crossings_) {
+    if (op_ != nullptr && op_->uses_alternate(x.cell) != x.alternate) continue;  // inactive entry
     Real j = 0.0;
     for (Index q = x.begin; q < x.end; ++q) j += weight_[q] * jumps[slot_[q]];
     if (!theta.empty()) j *= theta[static_cast<std::size_t>(x.entry)];

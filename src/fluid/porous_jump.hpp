@@ -115,6 +115,7 @@ class PorousJump {
     Index entry;  // the stencil entry of op (for its factor theta)
     Vec3 coeff;
     Index begin, end;  // J(x_k) (signed for this cell's side) = sum weight_[q] J[slot_[q]]
+    bool alternate;    // an entry of the cell's alternate (one-ring) fit (gradient.hpp)
   };
   void fit_jump_at(const Vec3& x, const std::vector<Index>& candidates, Index side_of_cell);
 

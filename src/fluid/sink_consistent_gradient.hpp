@@ -14,7 +14,9 @@
 // of the rest of a~ of the two cells, as in the Rhie–Chow sink weight (rhie_chow.cpp). theta = 1
 // exactly where the two cells have the same sink (and wherever there is none), so the fit is the
 // plain one there; theta -> 0 in a clear cell for a deposit neighbour, -> 2 in a deposit cell for
-// a clear neighbour. Boundary entries keep theta = 1.
+// a clear neighbour. Boundary entries keep theta = 1. The half-way interface holds for one-ring
+// entries only: cells whose two-ring (wall) fit reaches a jump take their one-ring linear fit
+// with these factors (LeastSquaresGradient::set_entry_scale), exact for the Darcy profile.
 
 #include <span>
 #include <vector>

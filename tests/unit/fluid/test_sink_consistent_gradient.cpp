@@ -19,10 +19,13 @@ struct Case {
   std::vector<Real> a_tilde, sink, p, slope;  // per cell
 };
 
-// 12 x 4 unit-aspect channel, jump at x_i = 0.5 (a cell face), sink ratio `contrast`.
-Case darcy_jump(Real contrast) {
+// 12 x 4 unit-aspect channel, sink ratio `contrast` in x > x_i = 0.5 (a cell face), or, with
+// `layer`, only in the one column 0.5 < x < 0.5 + 1/12 (the filter case's deposit: a dense column
+// between clear fluid on both sides, two jumps one cell apart).
+Case darcy_jump(Real contrast, bool layer = false) {
   Case c{mesh::make_channel_2d({1.0, 1.0 / 3.0, 12, 4, 1.0, false, std::nullopt}), {}, {}, {}, {}};
-  const Real xi = 0.5, rest = 1.0, s_clear = 0.0, s_shut = contrast, u = 1.0;
+  const Real xi = 0.5, xo = layer ? 0.5 + 1.0 / 12.0 : 2.0, rest = 1.0, s_clear = 0.0;
+  const Real s_shut = contrast, u = 1.0;
   const auto n = static_cast<std::size_t>(c.mesh.n_cells());
   c.a_tilde.resize(n);
   c.sink.resize(n);
@@ -31,11 +34,13 @@ Case darcy_jump(Real contrast) {
   const Real g_clear = -(rest + s_clear) * u, g_shut = -(rest + s_shut) * u;  // V = 1 per unit
   for (Index k = 0; k < c.mesh.n_cells(); ++k) {
     const Real x = c.mesh.cell_centroid(k).x();
-    const bool shut = x > xi;
+    const bool shut = x > xi && x < xo;
     c.sink[k] = shut ? s_shut : s_clear;
     c.a_tilde[k] = rest + c.sink[k];
     c.slope[k] = shut ? g_shut : g_clear;
-    c.p[k] = shut ? g_clear * xi + g_shut * (x - xi) : g_clear * x;
+    // Piecewise linear: clear up to x_i, shut up to x_o, clear again after it.
+    const Real p_shut = g_clear * xi + g_shut * (std::min(x, xo) - xi);
+    c.p[k] = x <= xi ? g_clear * x : p_shut + (x > xo ? g_clear * (x - xo) : 0.0);
   }
   return c;
 }
@@ -76,12 +81,34 @@ TEST(SinkConsistentGradient, ExactSlopesOnBothSidesOfADarcyJump) {
         contrast, plain, consistent, plain_wall, consistent_wall);
     // The plain fit hands the clear cell next to the jump a share of the deposit's slope
     // (contrast x its own), the one-ring fit with the jump factors is exact. The wall rows' two-
-    // ring fits take cells two columns away, for which the half-distance interface of theta is
-    // not exact: there the error is O(1), no longer O(contrast).
+    // ring quadratic fits reach cells two columns away, for which the half-distance interface of
+    // theta does not hold: cells whose fit reaches a jump take their one-ring linear fit
+    // (gradient.hpp), exact too.
     EXPECT_GT(plain, 0.1 * contrast);
     EXPECT_LT(consistent, 1e-10);
     EXPECT_GT(plain_wall, 0.1 * contrast);
-    EXPECT_LT(consistent_wall, 0.25);
+    EXPECT_LT(consistent_wall, 1e-10);
+  }
+}
+
+// The filter case's deposit, one dense column between clear fluid (docs/validation/coupling.md
+// §7.1, session 7): a wall cell's two-ring fit reaches the clear cells beyond the column, with
+// theta = 1 for them and the whole column's drop in between. That handed the wall cells next to
+// the deposit a gradient ~contrast times their own, and 5-20 m/s velocities in a 0.1 m/s run.
+TEST(SinkConsistentGradient, ExactSlopesBesideAOneCellDenseColumn) {
+  for (const Real contrast : {10.0, 1e5}) {
+    Case c = darcy_jump(contrast, true);
+    const std::vector<unsigned char> mask(static_cast<std::size_t>(c.mesh.n_boundary_faces()), 0);
+    LeastSquaresGradient op(c.mesh, mask);
+    op.set_entry_scale(sink_consistent_scale(op, c.a_tilde, c.sink));
+    const Real interior = worst_error(c, op, false);
+    const Real wall = worst_error(c, op, true);
+    std::printf(
+        "dense column, contrast %g: worst relative slope error with the jump factors, "
+        "interior rows %.3g, wall rows %.3g\n",
+        contrast, interior, wall);
+    EXPECT_LT(interior, 1e-10);
+    EXPECT_LT(wall, 1e-10);
   }
 }
 
