@@ -85,7 +85,8 @@ bool quadratic_coefficients(const std::vector<Vec3>& r, int dim, Real h, std::ve
 }  // namespace
 
 LeastSquaresGradient::LeastSquaresGradient(const mesh::Mesh& mesh,
-                                           const std::vector<unsigned char>& dirichlet) {
+                                           const std::vector<unsigned char>& dirichlet)
+    : mesh_(&mesh) {
   const Index nc = mesh.n_cells();
   const Index ni = mesh.n_internal_faces();
   const int dim = mesh.dim();
@@ -202,6 +203,39 @@ void LeastSquaresGradient::set_entry_scale(std::vector<Real> theta) {
     if (use_alt_.empty()) use_alt_.assign(static_cast<std::size_t>(nc), 0);
     use_alt_[c] = 1;
   }
+  refit_.clear();
+  const Index ni = mesh_->n_internal_faces();
+  const int dim = mesh_->dim();
+  for (Index c = 0; c < nc; ++c) {
+    // Only one-ring linear fits are refitted: cells without an alternate, or using it.
+    const bool alt = uses_alternate(c);
+    if (!alt && alt_offset_[c + 1] != alt_offset_[c]) continue;
+    const Index begin = alt ? alt_offset_[c] : offset_[c];
+    const Index end = alt ? alt_offset_[c + 1] : offset_[c + 1];
+    bool clear_side = false;
+    for (Index k = begin; k < end && !clear_side; ++k) clear_side = scale_[k] < 1.0;
+    if (!clear_side) continue;
+    const Vec3& xc = mesh_->cell_centroid(c);
+    auto offset_of = [&](Index k) {
+      const Index s = source_[k];
+      return Vec3((s >= 0 ? mesh_->cell_centroid(s) : mesh_->face_centroid(ni + (-s - 1))) - xc);
+    };
+    Mat3 g = Mat3::Zero();
+    for (Index k = begin; k < end; ++k) {
+      const Vec3 r = offset_of(k);
+      g += std::min(1.0, scale_[k]) * (r * r.transpose()) / r.squaredNorm();
+    }
+    if (dim == 2) g(2, 2) = 1.0;
+    Eigen::FullPivLU<Mat3> lu(g);
+    lu.setThreshold(1e-6);
+    if (lu.rank() < 3) continue;  // no one-sided fit: keep the plain weights
+    const Mat3 ginv = lu.inverse();
+    if (refit_.empty()) refit_ = coeff_;
+    for (Index k = begin; k < end; ++k) {
+      const Vec3 r = offset_of(k);
+      refit_[k] = std::min(1.0, scale_[k]) * (ginv * r) / r.squaredNorm();
+    }
+  }
 }
 
 void LeastSquaresGradient::apply(std::span<const Real> cell_values,
@@ -209,6 +243,7 @@ void LeastSquaresGradient::apply(std::span<const Real> cell_values,
                                  std::span<Vec3> grad) const {
   const auto nc = static_cast<Index>(offset_.size()) - 1;
   const bool scaled = !scale_.empty();
+  const std::span<const Vec3> coeff = active_coeff();
 #pragma omp parallel for schedule(static) if (nc > 50000)
   for (Index c = 0; c < nc; ++c) {
     const Real phi = cell_values[c];
@@ -220,7 +255,7 @@ void LeastSquaresGradient::apply(std::span<const Real> cell_values,
       const Index s = source_[k];
       const Real other =
           s >= 0 ? cell_values[s] : boundary_values[static_cast<std::size_t>(-s - 1)];
-      g += coeff_[k] * ((scaled ? scale_[k] : 1.0) * (other - phi));
+      g += coeff[k] * ((scaled ? scale_[k] : 1.0) * (other - phi));
     }
     grad[c] = g;
   }

@@ -54,8 +54,15 @@ class LeastSquaresGradient final : public GradientOperator {
   // uses the alternate: theta makes a fit exact for a Darcy profile across a sink jump only
   // when each entry sees the jump half-way (one ring); a two-ring fit reaches cells across two
   // or more jumps (a one-cell dense column), whose drops theta = 1 for the far cell ignores.
+  // On the clear side of a jump (theta_k < 1) the entry's weight is multiplied by theta_k as well
+  // and the cell's fit solved again: a clear cell's pressure is set by its inertia, not by the
+  // Darcy balance that theta assumes, so the nearly impermeable neighbour (theta ~ 1e-5) drops out
+  // and the clear cell takes the one-sided fit of its own side instead of a slope flattened
+  // towards the deposit (the fit stays exact for the Darcy profile).
   void set_entry_scale(std::vector<Real> theta);
   std::span<const Real> entry_scale() const { return scale_; }
+  // The coefficients in use: stencil_coeff() with the clear-side refits of set_entry_scale.
+  std::span<const Vec3> active_coeff() const { return refit_.empty() ? coeff_ : refit_; }
   // Whether cell c uses its alternate (one-ring linear) entries under the current factors.
   bool uses_alternate(Index c) const { return !use_alt_.empty() && use_alt_[c] != 0; }
 
@@ -65,7 +72,9 @@ class LeastSquaresGradient final : public GradientOperator {
   std::vector<Index> source_;
   std::vector<Vec3> coeff_;
   std::vector<Index> alt_offset_;
+  const mesh::Mesh* mesh_;  // for the refits of set_entry_scale
   std::vector<Real> scale_;
+  std::vector<Vec3> refit_;             // active coefficients when a refit was needed, else empty
   std::vector<unsigned char> use_alt_;  // per cell; empty = no cell uses its alternate
 };
 

@@ -252,7 +252,7 @@ void PorousJump::add_to_gradient(std::span<const Real> jumps, std::span<Vec3> gr
     Real j = 0.0;
     for (Index q = x.begin; q < x.end; ++q) j += weight_[q] * jumps[slot_[q]];
     if (!theta.empty()) j *= theta[static_cast<std::size_t>(x.entry)];
-    grad[x.cell] += x.coeff * j;
+    grad[x.cell] += (op_ != nullptr ? op_->active_coeff()[x.entry] : x.coeff) * j;
   }
 }
 
