@@ -112,6 +112,37 @@ TEST(SinkConsistentGradient, ExactSlopesBesideAOneCellDenseColumn) {
   }
 }
 
+// A clear cell's pressure slope is set by its inertia, not by a Darcy balance with its own a~: a
+// clear side with a slope unrelated to a~_clear u (here -5 u instead of -1 u). Theta alone would
+// flatten the clear cells' fits towards the deposit (its value seen ~ their own) and halve their
+// slope; the clear-side refit drops the deposit entries (weight x theta) and fits the clear side
+// alone, and the deposit cells still see the interface pressure to O(a'_clear/a'_shut).
+TEST(SinkConsistentGradient, ClearCellsKeepTheirOwnSlopeBesideADeposit) {
+  const Real contrast = 1e5, g_clear = -5.0;
+  Case c = darcy_jump(contrast);
+  for (Index k = 0; k < c.mesh.n_cells(); ++k) {
+    const Real x = c.mesh.cell_centroid(k).x();
+    if (x < 0.5) {
+      c.slope[k] = g_clear;
+      c.p[k] = g_clear * x;
+    } else {
+      c.p[k] = g_clear * 0.5 + c.slope[k] * (x - 0.5);  // the shut slope, continuous at x_i
+    }
+  }
+  const std::vector<unsigned char> mask(static_cast<std::size_t>(c.mesh.n_boundary_faces()), 0);
+  LeastSquaresGradient op(c.mesh, mask);
+  op.set_entry_scale(sink_consistent_scale(op, c.a_tilde, c.sink));
+  const Real interior = worst_error(c, op, false);
+  const Real wall = worst_error(c, op, true);
+  std::printf(
+      "clear slope -5 beside a 1e5 deposit: worst relative slope error, interior rows "
+      "%.3g, wall rows %.3g\n",
+      interior, wall);
+  // O(theta) = O(2 a'_clear / a'_shut) = 2e-5 from the entries' weights and the interface value.
+  EXPECT_LT(interior, 1e-3);
+  EXPECT_LT(wall, 1e-3);
+}
+
 TEST(SinkConsistentGradient, NoJumpLeavesThePlainFit) {
   Case c = darcy_jump(0.0);  // the same sink everywhere
   const std::vector<unsigned char> mask(static_cast<std::size_t>(c.mesh.n_boundary_faces()), 0);
