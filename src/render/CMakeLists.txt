@@ -2,6 +2,7 @@
 # contact networks, time series, and redrawing a run's figures from its results folder.
 add_library(frazil_render
   axes.cpp
+  log_axis.cpp
   csv_table.cpp
   canvas.cpp
   colormap.cpp

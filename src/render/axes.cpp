@@ -5,8 +5,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "render/log_axis.hpp"
 
 namespace frazil::render {
+
+namespace {
+constexpr Rgb kMinorGridColour{0.945, 0.945, 0.945};  // the 2..9 x 10^k lines of a log axis
+}  // namespace
 
 double nice_step(double span, int max_ticks) {
   const int intervals = std::max(1, max_ticks - 1);
@@ -111,10 +121,20 @@ std::string format_time(double t) {
   return buf;
 }
 
-Axes::Axes(PixelRect frame, Range x, Range y)
+Axes::Axes(PixelRect frame, Range x, Range y, AxisScale y_scale)
     : frame_(frame), x_(padded_if_degenerate(x)), y_(padded_if_degenerate(y)) {
   sx_ = frame_.w / x_.span();
   sy_ = frame_.h / y_.span();
+  if (y_scale == AxisScale::log10) {
+    y_ = y.hi > y.lo ? y : decade_range(y);
+    if (!(std::isfinite(y_.lo) && std::isfinite(y_.hi) && y_.lo > 0.0)) {
+      throw InputError(
+          fmt::format("a logarithmic y axis needs 0 < lo < hi (got [{}, {}])", y.lo, y.hi));
+    }
+    y_log_ = true;
+    log_lo_ = std::log10(y_.lo);
+    sy_ = frame_.h / (std::log10(y_.hi) - log_lo_);
+  }
 }
 
 Axes Axes::equal_aspect(PixelRect available, Range x, Range y) {
@@ -134,9 +154,44 @@ void draw_axes(Canvas& canvas, const Axes& axes, const AxisStyle& style) {
   const TextStyle base = canvas.font(1.0);
 
   const std::vector<double> xt = nice_ticks(axes.x_range(), style.max_ticks_x);
-  const std::vector<double> yt = nice_ticks(axes.y_range(), style.max_ticks_y);
+  // y ticks: values, labels, the label factor, and unlabelled minor ticks (log axis only).
+  std::vector<double> yt;
+  std::vector<std::string> y_labels;
+  std::vector<double> y_minor;
+  std::string y_factor;
+  if (axes.y_log()) {
+    // Decade labels are short: as many as fit two text heights apart (at least max_ticks_y).
+    const int fit = static_cast<int>(f.h / (2.0 * canvas.text_height(base)));
+    LogTicks lt = log_ticks(axes.y_range(), std::max(style.max_ticks_y, fit));
+    yt = std::move(lt.major);
+    y_labels = std::move(lt.labels);
+    // Minor ticks only where they stay apart: at least 1.5 pt between neighbours.
+    std::vector<double> all = yt;
+    all.insert(all.end(), lt.minor.begin(), lt.minor.end());
+    std::sort(all.begin(), all.end());
+    double gap = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 1; i < all.size(); ++i) {
+      gap = std::min(gap, std::abs(axes.py(all[i - 1]) - axes.py(all[i])));
+    }
+    if (gap >= 1.5 * pt) y_minor = std::move(lt.minor);
+  } else {
+    yt = nice_ticks(axes.y_range(), style.max_ticks_y);
+    const TickFormat yf = tick_format(yt);
+    for (double t : yt) y_labels.push_back(yf.format(t));
+    y_factor = yf.factor;
+  }
 
   if (style.grid) {
+    if (!y_minor.empty()) {
+      canvas.set_colour(kMinorGridColour);
+      canvas.set_line_width_pt(0.4);
+      for (double t : y_minor) {
+        const double y = std::round(axes.py(t)) + 0.5;
+        cairo_move_to(cr, f.x, y);
+        cairo_line_to(cr, f.right(), y);
+      }
+      cairo_stroke(cr);
+    }
     canvas.set_colour(kGridColour);
     canvas.set_line_width_pt(0.5);
     if (style.draw_x) {
@@ -182,7 +237,6 @@ void draw_axes(Canvas& canvas, const Axes& axes, const AxisStyle& style) {
   }
 
   // y ticks and labels.
-  const TickFormat yf = tick_format(yt);
   TextStyle ts = base;
   ts.colour = style.y_colour;
   ts.v = VAlign::middle;
@@ -190,13 +244,20 @@ void draw_axes(Canvas& canvas, const Axes& axes, const AxisStyle& style) {
   const double side = style.y_on_right ? f.right() : f.x;
   const double dir = style.y_on_right ? 1.0 : -1.0;
   double widest = 0.0;
-  for (double t : yt) {
+  for (double t : y_minor) {
     const double y = axes.py(t);
+    cairo_move_to(cr, side, y);
+    cairo_line_to(cr, side + dir * 0.55 * tick_len, y);
+  }
+  canvas.set_colour(style.y_colour);
+  cairo_stroke(cr);
+  for (std::size_t i = 0; i < yt.size(); ++i) {
+    const double y = axes.py(yt[i]);
     cairo_move_to(cr, side, y);
     cairo_line_to(cr, side + dir * tick_len, y);
     canvas.set_colour(style.y_colour);
     cairo_stroke(cr);
-    const std::string label = yf.format(t);
+    const std::string& label = y_labels[i];
     widest = std::max(widest, canvas.text_width(label, ts));
     canvas.text(side + dir * (tick_len + 2.5 * pt), y, label, ts);
   }
@@ -206,7 +267,7 @@ void draw_axes(Canvas& canvas, const Axes& axes, const AxisStyle& style) {
   ls.angle_deg = 90.0;
   ls.v = style.y_on_right ? VAlign::top : VAlign::bottom;
   const double label_x = side + dir * (tick_len + 2.5 * pt + widest + 5.0 * pt);
-  canvas.text(label_x, f.y + 0.5 * f.h, axis_label(style.y_label, style.y_unit, yf.factor), ls);
+  canvas.text(label_x, f.y + 0.5 * f.h, axis_label(style.y_label, style.y_unit, y_factor), ls);
 }
 
 double title_width(Canvas& canvas, std::string_view title, std::optional<double> time) {

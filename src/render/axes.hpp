@@ -6,8 +6,10 @@
 // Graphics Gems, 1990): the step is 1, 2 or 5 times a power of ten, the smallest such step that
 // gives at most max_ticks ticks in the range. Tick labels show the digits the step needs; when
 // the magnitudes are very large or small (exponent >= 5 or <= -3) the values are shown scaled and
-// the axis label carries the factor, e.g. "Contact force [×10⁻⁵ N]".
+// the axis label carries the factor, e.g. "Contact force [×10⁻⁵ N]". A y axis can be
+// logarithmic (AxisScale::log10): decade ticks and labels from log_axis.hpp.
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -60,31 +62,47 @@ std::string format_time(double t);
 // Superscript exponent text, e.g. -5 -> "⁻⁵".
 std::string superscript(int n);
 
-// The affine map of a data window onto a pixel frame (y up in data, down in pixels).
+// How data values map to pixels along an axis: affinely, or affinely in log10(value).
+enum class AxisScale { linear, log10 };
+
+// The map of a data window onto a pixel frame (y up in data, down in pixels): affine, or with
+// AxisScale::log10 affine in log10(y) (equal decades get equal heights; y <= 0 has no pixel:
+// py() is then not finite).
 class Axes {
  public:
   Axes() = default;
-  Axes(PixelRect frame, Range x, Range y);
+  // A log10 y range must satisfy 0 < lo < hi (InputError otherwise; lo = hi is widened to the
+  // decades around it).
+  Axes(PixelRect frame, Range x, Range y, AxisScale y_scale = AxisScale::linear);
   // The largest frame inside `available` with the same scale in x and y (the domain drawn to
   // scale), centred horizontally and aligned to the top of `available`.
   static Axes equal_aspect(PixelRect available, Range x, Range y);
 
   double px(double x) const { return frame_.x + (x - x_.lo) * sx_; }
-  double py(double y) const { return frame_.bottom() - (y - y_.lo) * sy_; }
+  double py(double y) const {
+    return y_log_ ? frame_.bottom() - (std::log10(y) - log_lo_) * sy_
+                  : frame_.bottom() - (y - y_.lo) * sy_;
+  }
   double data_x(double px) const { return x_.lo + (px - frame_.x) / sx_; }
-  double data_y(double py) const { return y_.lo + (frame_.bottom() - py) / sy_; }
-  // Pixels per data unit along x and y.
+  double data_y(double py) const {
+    return y_log_ ? std::pow(10.0, log_lo_ + (frame_.bottom() - py) / sy_)
+                  : y_.lo + (frame_.bottom() - py) / sy_;
+  }
+  // Pixels per data unit along x and y (along a log10 y axis: pixels per decade).
   double scale_x() const { return sx_; }
   double scale_y() const { return sy_; }
   const PixelRect& frame() const { return frame_; }
   const Range& x_range() const { return x_; }
   const Range& y_range() const { return y_; }
+  bool y_log() const { return y_log_; }
 
  private:
   PixelRect frame_;
   Range x_, y_;
   double sx_ = 1.0;
   double sy_ = 1.0;
+  bool y_log_ = false;
+  double log_lo_ = 0.0;  // log10(y_.lo) on a log10 y axis
 };
 
 struct AxisStyle {

@@ -1,12 +1,14 @@
 #include "render/series_plot.hpp"
 
 #include <cairo.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "core/error.hpp"
+#include "render/log_axis.hpp"
 
 namespace frazil::render {
 
@@ -14,19 +16,27 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Range finite_range(const std::vector<double>& v, Range r = {kInf, -kInf}) {
+// The range of the finite values of v (only the positive ones if `positive`), merged into r.
+Range finite_range(const std::vector<double>& v, Range r = {kInf, -kInf}, bool positive = false) {
   for (double a : v) {
-    if (!std::isfinite(a)) continue;
+    if (!std::isfinite(a) || (positive && !(a > 0.0))) continue;
     r.lo = std::min(r.lo, a);
     r.hi = std::max(r.hi, a);
   }
   return r;
 }
 
-double widest_label(Canvas& canvas, Range r, int max_ticks) {
+double widest_label(Canvas& canvas, Range r, int max_ticks, bool log) {
+  double w = 0.0;
+  if (log) {
+    // Every decade labelled: the most labels draw_axes can choose (it fits them to the frame).
+    for (const std::string& s : log_ticks(r, std::numeric_limits<int>::max()).labels) {
+      w = std::max(w, canvas.text_width(s, canvas.font(1.0)));
+    }
+    return w;
+  }
   const std::vector<double> t = nice_ticks(r, max_ticks);
   const TickFormat f = tick_format(t);
-  double w = 0.0;
   for (double v : t) w = std::max(w, canvas.text_width(f.format(v), canvas.font(1.0)));
   return w;
 }
@@ -59,27 +69,48 @@ SeriesLayout draw_series_plot(Canvas& canvas, const PixelRect& cell, const Serie
       throw InputError("series '" + s.label + "': axis = " + std::to_string(s.axis) +
                        " (0 = left, 1 = right)");
     }
+    const bool log = plot.y_log && s.axis == 0;
+    if (log && !(finite_range(s.y, {kInf, -kInf}, true).hi > 0.0)) {
+      throw InputError("series '" + s.label + "' of plot '" + plot.title +
+                       "' has no positive value: it cannot be drawn on a logarithmic y axis");
+    }
     xr = finite_range(s.x, xr);
-    yr[s.axis] = finite_range(s.y, yr[s.axis]);
+    yr[s.axis] = finite_range(s.y, yr[s.axis], log);
     used[s.axis] = true;
   }
   xr = plot.x_range ? *plot.x_range : padded_if_degenerate(xr);
-  yr[0] = plot.y_range ? *plot.y_range : nice_range(yr[0], 6);
+  if (plot.y_log) {
+    if (plot.y_range && !(plot.y_range->lo > 0.0 && plot.y_range->hi > plot.y_range->lo)) {
+      throw InputError(
+          fmt::format("plot '{}': a logarithmic y axis needs 0 < lo < hi (got [{}, {}])",
+                      plot.title, plot.y_range->lo, plot.y_range->hi));
+    }
+    // Only right-axis series: the left axis is drawn over [1, 10].
+    yr[0] = plot.y_range ? *plot.y_range : used[0] ? decade_range(yr[0]) : Range{1.0, 10.0};
+  } else {
+    yr[0] = plot.y_range ? *plot.y_range : nice_range(yr[0], 6);
+  }
   yr[1] = plot.y2_range ? *plot.y2_range : nice_range(yr[1], 6);
 
   const double pt = canvas.pt();
   const double label_h = canvas.text_height(canvas.font(1.1));
   const double side = 3.5 * pt + 2.5 * pt + 5.0 * pt + 1.6 * label_h + 6.0 * pt;
-  const double left = side + widest_label(canvas, yr[0], 6);
-  const double right = used[1] ? side + widest_label(canvas, yr[1], 6) : 14.0 * pt;
+  const double left = side + widest_label(canvas, yr[0], 6, plot.y_log);
+  const double right = used[1] ? side + widest_label(canvas, yr[1], 6, false) : 14.0 * pt;
   const double top = 2.6 * canvas.text_height(canvas.font(1.25)) + 6.0 * pt;
   const double bottom =
       6.0 * pt + 2.0 * canvas.text_height(canvas.font(1.0)) + 1.6 * label_h + 8.0 * pt;
   const PixelRect frame{cell.x + left, cell.y + top, std::max(16.0, cell.w - left - right),
                         std::max(16.0, cell.h - top - bottom)};
   SeriesLayout layout;
-  layout.axes = Axes(frame, xr, yr[0]);
+  layout.axes = Axes(frame, xr, yr[0], plot.y_log ? AxisScale::log10 : AxisScale::linear);
   if (used[1]) layout.axes2 = Axes(frame, xr, yr[1]);
+
+  // A point is drawn if finite, and on a log axis positive; otherwise it breaks the line.
+  const auto drawable = [&plot](const Series& s, std::size_t k) {
+    return std::isfinite(s.x[k]) && std::isfinite(s.y[k]) &&
+           (!plot.y_log || s.axis != 0 || s.y[k] > 0.0);
+  };
 
   // Colours: by position in the palette unless given.
   std::vector<Rgb> colours;
@@ -123,7 +154,7 @@ SeriesLayout draw_series_plot(Canvas& canvas, const PixelRect& cell, const Serie
     const Axes& ax = s.axis == 0 ? layout.axes : *layout.axes2;
     bool pen_down = false;
     for (std::size_t k = 0; k < s.x.size(); ++k) {
-      if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) {
+      if (!drawable(s, k)) {
         pen_down = false;
         continue;
       }
@@ -181,9 +212,9 @@ SeriesLayout draw_series_plot(Canvas& canvas, const PixelRect& cell, const Serie
       for (const auto& s : plot.series) {
         const Axes& ax = s.axis == 0 ? layout.axes : *layout.axes2;
         for (std::size_t k = 0; k < s.x.size(); ++k) {
-          if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) continue;
+          if (!drawable(s, k)) continue;
           const std::array<double, 2> p{ax.px(s.x[k]), ax.py(s.y[k])};
-          if (k > 0 && std::isfinite(s.x[k - 1]) && std::isfinite(s.y[k - 1])) {
+          if (k > 0 && drawable(s, k - 1)) {
             const std::array<double, 2> q{ax.px(s.x[k - 1]), ax.py(s.y[k - 1])};
             const int n = static_cast<int>(std::hypot(p[0] - q[0], p[1] - q[1]) / 4.0);
             for (int j = 1; j < n; ++j) {

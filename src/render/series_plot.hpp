@@ -5,6 +5,11 @@
 //
 // Ranges: x defaults to the data range (time from start to end), y to the data range widened
 // to the enclosing nice ticks; either can be fixed.
+//
+// Logarithmic left y axis (y_log): for series that differ by orders of magnitude. Decade ticks
+// with 2..9 x 10^k minor ticks and grid (log_axis.hpp); the default range is the positive data
+// range widened to whole decades. A point with y <= 0 has no place on it and breaks the line like
+// a NaN; a left-axis series without a single positive finite y is an InputError naming it.
 
 #include <filesystem>
 #include <optional>
@@ -37,8 +42,9 @@ struct SeriesPlot {
   std::string y2_label;  // second axis, used if a series has axis = 1
   std::string y2_unit;
   std::optional<Range> x_range;
-  std::optional<Range> y_range;
+  std::optional<Range> y_range;  // with y_log: 0 < lo < hi
   std::optional<Range> y2_range;
+  bool y_log = false;  // logarithmic left y axis (the right one stays linear)
   bool grid = true;
   std::optional<Corner> legend_corner;  // default: the corner hiding the fewest data points
   std::vector<Series> series;
@@ -53,7 +59,8 @@ struct SeriesLayout {
 Series series_from_table(const CsvTable& table, std::string_view x_column,
                          std::string_view y_column, std::string label, int axis = 0);
 
-// Draws into `cell`; InputError for an empty plot or series with x/y of different sizes.
+// Draws into `cell`; InputError for an empty plot, series with x/y of different sizes, or (y_log)
+// a left-axis series with no positive finite y or a y_range that is not positive.
 SeriesLayout draw_series_plot(Canvas& canvas, const PixelRect& cell, const SeriesPlot& plot);
 // Writes the plot; options.height_px = 0 gives 0.6 * width_px.
 SeriesLayout render_series_plot(const std::filesystem::path& path, const SeriesPlot& plot,

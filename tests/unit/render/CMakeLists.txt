@@ -10,3 +10,5 @@ frazil_add_test(NAME test_render_run_figures LABEL unit SOURCES test_render_run_
                 LIBS frazil_render)
 frazil_add_test(NAME test_render_run_comparison LABEL unit SOURCES test_render_run_comparison.cpp
                 LIBS frazil_render)
+frazil_add_test(NAME test_render_log_axis LABEL unit SOURCES test_render_log_axis.cpp
+                LIBS frazil_render)

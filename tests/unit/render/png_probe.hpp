@@ -4,6 +4,7 @@
 
 #include <cairo.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -56,6 +57,27 @@ class PngProbe {
   unsigned char* data_ = nullptr;
   int stride_ = 0;
 };
+
+// Coverage in [0, 1] of pixel (x, y) by a line of `colour` drawn over white; 0 if the pixel's
+// colour is not a blend of the two (coverage from the red channel, checked against the blue).
+inline double line_coverage(const PngProbe& png, int x, int y, const Rgb& colour) {
+  const Rgb c = png.rgb(x, y);
+  const double w = std::clamp((1.0 - c.r) / (1.0 - colour.r), 0.0, 1.0);
+  const double hue_ok = std::abs((1.0 - c.b) / (1.0 - colour.b + 1e-9) - w);
+  return w > 0.05 && hue_ok < 0.25 ? w : 0.0;
+}
+
+// The line's centre row in a pixel column: coverage-weighted mean of pixels near the colour;
+// -1 if no pixel of rows y0..y1 is.
+inline double line_row(const PngProbe& png, int x, const Rgb& colour, int y0, int y1) {
+  double sum = 0.0, weight = 0.0;
+  for (int y = y0; y <= y1; ++y) {
+    const double w = line_coverage(png, x, y, colour);
+    sum += w * (y + 0.5);
+    weight += w;
+  }
+  return weight > 0.0 ? sum / weight : -1.0;
+}
 
 inline double colour_distance(const Rgb& a, const Rgb& b) {
   return std::sqrt((a.r - b.r) * (a.r - b.r) + (a.g - b.g) * (a.g - b.g) +

@@ -13,23 +13,8 @@
 namespace frazil::render {
 namespace {
 
+using testing::line_row;
 using testing::PngProbe;
-
-// The line's centre row in a pixel column: coverage-weighted mean of pixels near the colour.
-double line_row(const PngProbe& png, int x, const Rgb& colour, int y0, int y1) {
-  double sum = 0.0, weight = 0.0;
-  for (int y = y0; y <= y1; ++y) {
-    const Rgb c = png.rgb(x, y);
-    // Coverage of the colour over white, from the channel where they differ most (red here).
-    const double w = std::clamp((1.0 - c.r) / (1.0 - colour.r), 0.0, 1.0);
-    const double hue_ok = std::abs((1.0 - c.b) / (1.0 - colour.b + 1e-9) - w);
-    if (w > 0.05 && hue_ok < 0.25) {
-      sum += w * (y + 0.5);
-      weight += w;
-    }
-  }
-  return weight > 0.0 ? sum / weight : -1.0;
-}
 
 TEST(SeriesPlot, KnownLineIsWhereTheAxesSay) {
   SeriesPlot plot;
