@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/error.hpp"
 
 namespace frazil::render {
@@ -35,13 +38,15 @@ ColumnPresentation column_presentation(const std::string& column) {
   return {column, ""};
 }
 
-SeriesPlot comparison_plot(const std::vector<ComparedRun>& runs, const std::string& column) {
+SeriesPlot comparison_plot(const std::vector<ComparedRun>& runs, const std::string& column,
+                           bool log_y) {
   if (runs.empty()) throw InputError("nothing to compare: no runs given");
   const ColumnPresentation shown = column_presentation(column);
   SeriesPlot plot;
   plot.title = shown.label;
   plot.y_label = shown.label;
   plot.y_unit = shown.unit;
+  plot.y_log = log_y;
   for (const ComparedRun& run : runs) {
     for (const char* needed : {"time", column.c_str()}) {
       if (!run.series.has(needed)) {
@@ -50,6 +55,14 @@ SeriesPlot comparison_plot(const std::vector<ComparedRun>& runs, const std::stri
       }
     }
     plot.series.push_back(series_from_table(run.series, "time", column, run.label));
+    const std::vector<double>& y = plot.series.back().y;
+    if (log_y &&
+        std::none_of(y.begin(), y.end(), [](double v) { return v > 0.0 && std::isfinite(v); })) {
+      throw InputError(fmt::format(
+          "run '{}': column '{}' has no positive value, so it cannot be drawn with a logarithmic "
+          "y axis (--log-y)",
+          run.label, column));
+    }
   }
   return plot;
 }
@@ -73,13 +86,13 @@ std::vector<ComparedRun> read_compared_runs(const std::vector<fs::path>& folders
 std::vector<fs::path> draw_run_comparison(const fs::path& out_dir,
                                           const std::vector<ComparedRun>& runs,
                                           const std::vector<std::string>& columns,
-                                          const FigureOptions& options) {
+                                          const FigureOptions& options, bool log_y) {
   options.validate();
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw RunError("cannot create " + out_dir.string() + ": " + ec.message());
   std::vector<SeriesPlot> plots;  // every column checked before any figure is written
-  for (const std::string& column : columns) plots.push_back(comparison_plot(runs, column));
+  for (const std::string& column : columns) plots.push_back(comparison_plot(runs, column, log_y));
   std::vector<fs::path> written;
   for (std::size_t k = 0; k < columns.size(); ++k) {
     const fs::path path = out_dir / ("compare_" + columns[k] + "." + extension(options.format));

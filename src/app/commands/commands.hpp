@@ -31,8 +31,8 @@ void add_mesh_command(CLI::App& app, const CommandContext& context);
 // frazil plot RESULTS_DIR [--format png|svg|pdf] [--width PX] [--dpi DPI]
 void add_plot_command(CLI::App& app, const CommandContext& context);
 
-// frazil compare RUN_DIR... [--label L]... [--column C]... [--out DIR]: series.csv columns
-// of several runs on common figures.
+// frazil compare RUN_DIR... [--label L]... [--column C]... [--out DIR] [--log-y]: series.csv
+// columns of several runs on common figures.
 void add_compare_command(CLI::App& app, const CommandContext& context);
 
 // The runner registered for the case's kind; an InputError at case.kind listing the valid kinds

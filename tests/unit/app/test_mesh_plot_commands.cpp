@@ -71,8 +71,8 @@ std::filesystem::path fake_results(const std::string& name, int rows) {
   const auto dir = std::filesystem::temp_directory_path() / "frazil_compare_test" / name;
   std::filesystem::create_directories(dir);
   std::ofstream out(dir / "series.csv");
-  out << "time,pressure_drop,captured,deposit_thickness\n";
-  for (int i = 0; i < rows; ++i) out << 1e-3 * i << ',' << 2.0 * i << ',' << i << ",1e-4\n";
+  out << "time,pressure_drop,captured,deposit_thickness,zero\n";
+  for (int i = 0; i < rows; ++i) out << 1e-3 * i << ',' << 2.0 * i << ',' << i << ",1e-4,0\n";
   return dir;
 }
 
@@ -85,6 +85,26 @@ TEST(CompareCommand, DrawsOneFigurePerColumnGiven) {
   EXPECT_TRUE(std::filesystem::exists(out / "compare_pressure_drop.png"));
   EXPECT_FALSE(std::filesystem::exists(out / "compare_captured.png"));  // --column replaces
   EXPECT_NE(r.out.find("1 figures written"), std::string::npos) << r.out;
+}
+
+TEST(CompareCommand, LogYDrawsTheFigureAndIsInTheHelp) {
+  const auto out = std::filesystem::temp_directory_path() / "frazil_compare_test" / "log_y";
+  std::filesystem::remove_all(out);
+  const CliResult r = run({"compare", fake_results("consistent", 20), fake_results("paper", 30),
+                           "--column", "pressure_drop", "--column", "deposit_thickness", "--log-y",
+                           "--out", out, "--width", "400"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(out / "compare_pressure_drop.png"));
+  // deposit_thickness is 1e-4 in every row: a constant is drawn on a log axis too.
+  EXPECT_TRUE(std::filesystem::exists(out / "compare_deposit_thickness.png"));
+  EXPECT_NE(r.out.find("2 figures written"), std::string::npos) << r.out;
+  // A column of zeros has no place on a log axis.
+  const CliResult zero = run({"compare", fake_results("consistent", 20), "--column",
+                              "pressure_drop", "--column", "zero", "--log-y", "--out", out});
+  EXPECT_EQ(zero.code, 2);
+  EXPECT_NE(zero.err.find("column 'zero' has no positive value"), std::string::npos) << zero.err;
+  const CliResult help = run({"compare", "--help"});
+  EXPECT_NE(help.out.find("--log-y"), std::string::npos) << help.out;
 }
 
 TEST(CompareCommand, UnknownColumnIsAnInputErrorNamingTheRun) {
