@@ -85,8 +85,10 @@ void FluidSolver::ensure_operators() {
     }
     grad_p_ls_ = nullptr;
     grad_p_op_ = std::make_unique<MlsFaceIntegralGradient>(*mesh_, mo, p_mask);
-    mls_u_ = std::make_unique<MlsFaceReconstruction>(*mesh_, mo, velocity_dirichlet_mask(b));
-    mls_flux_ = std::make_unique<MlsFluxCorrection>(*mesh_, mo, velocity_dirichlet_mask(b));
+    // One velocity reconstruction for the predictor and the flux correction (same options and
+    // mask): building it twice doubled the largest part of the 3D MLS memory (issue #6).
+    mls_u_ = std::make_shared<const MlsFaceReconstruction>(*mesh_, mo, velocity_dirichlet_mask(b));
+    mls_flux_ = std::make_unique<MlsFluxCorrection>(mls_u_);
   }
   operators_dirty_ = false;
 }

@@ -115,10 +115,12 @@ class FluidSolver {
   FvPattern pattern_;
   FluidState state_;
   std::unique_ptr<GradientOperator> grad_u_op_, grad_p_op_;
-  LeastSquaresGradient* grad_p_ls_ = nullptr;     // grad_p_op_ at order 1 (sink jump factors)
-  bool sink_scaled_ = false;                      // its jump factors are set
-  std::unique_ptr<MlsFaceReconstruction> mls_u_;  // order >= 2 (momentum_predictor.hpp)
-  std::unique_ptr<MlsFluxCorrection> mls_flux_;   // order >= 2 (mls_flux_correction.hpp)
+  LeastSquaresGradient* grad_p_ls_ = nullptr;  // grad_p_op_ at order 1 (sink jump factors)
+  bool sink_scaled_ = false;                   // its jump factors are set
+  // Order >= 2: the velocity reconstruction (momentum_predictor.hpp), shared by the flux
+  // correction (mls_flux_correction.hpp: same options and velocity Dirichlet mask).
+  std::shared_ptr<const MlsFaceReconstruction> mls_u_;
+  std::unique_ptr<MlsFluxCorrection> mls_flux_;
   bool operators_dirty_ = true;
   std::unique_ptr<linalg::LinearSolver> momentum_solver_, pressure_solver_;
   MomentumSystem momentum_;

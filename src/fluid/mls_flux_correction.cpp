@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include "core/error.hpp"
+
 namespace frazil::fluid {
 
 std::vector<Vec3> boundary_gauss_velocity(const mesh::Mesh& mesh, const mesh::FaceQuadrature& quad,
@@ -29,10 +31,16 @@ std::vector<Vec3> boundary_gauss_velocity(const mesh::Mesh& mesh, const mesh::Fa
 MlsFluxCorrection::MlsFluxCorrection(const mesh::Mesh& mesh,
                                      const MlsReconstructionOptions& options,
                                      const std::vector<unsigned char>& dirichlet)
-    : rec_(mesh, options,
-           dirichlet.empty()
-               ? std::vector<unsigned char>(static_cast<std::size_t>(mesh.n_boundary_faces()), 0)
-               : dirichlet) {}
+    : rec_(std::make_shared<const MlsFaceReconstruction>(
+          mesh, options,
+          dirichlet.empty()
+              ? std::vector<unsigned char>(static_cast<std::size_t>(mesh.n_boundary_faces()), 0)
+              : dirichlet)) {}
+
+MlsFluxCorrection::MlsFluxCorrection(std::shared_ptr<const MlsFaceReconstruction> reconstruction)
+    : rec_(std::move(reconstruction)) {
+  if (!rec_) throw InputError("fluid MLS flux correction: null reconstruction");
+}
 
 void MlsFluxCorrection::apply(const mesh::Mesh& mesh, const FvGeometry& geom, Real density,
                               const MomentumSystem& sys, const VectorField& u,
@@ -52,16 +60,17 @@ void MlsFluxCorrection::correct(const mesh::Mesh& mesh, const FvGeometry& geom, 
                                 const MomentumSystem* sys, const VectorField& u,
                                 const BoundaryFaceData& boundary, const BoundaryConditions* bcs,
                                 Real t, std::vector<Real>& flux) const {
+  const MlsFaceReconstruction& rec = *rec_;
   const Index ni = mesh.n_internal_faces();
   const int dim = mesh.dim();
-  const auto& qd = rec_.quadrature();
+  const auto& qd = rec.quadrature();
   const std::vector<Vec3> ub = boundary_gauss_velocity(mesh, qd, boundary, bcs, t);
   const Index nc = mesh.n_cells();
   std::array<std::vector<Real>, 3> field;
   for (int i = 0; i < dim; ++i) {
     field[i].assign(u[i].begin(), u[i].end());
-    field[i].resize(static_cast<std::size_t>(rec_.n_columns()));
-    for (Index e = 0; e < rec_.n_extra(); ++e) field[i][nc + e] = ub[rec_.extra_gauss(e)][i];
+    field[i].resize(static_cast<std::size_t>(rec.n_columns()));
+    for (Index e = 0; e < rec.n_extra(); ++e) field[i][nc + e] = ub[rec.extra_gauss(e)][i];
   }
   for (Index f = 0; f < ni; ++f) {
     const Index P = mesh.owner(f), N = mesh.neighbour(f);
@@ -72,7 +81,7 @@ void MlsFluxCorrection::correct(const mesh::Mesh& mesh, const FvGeometry& geom, 
       Real uq = 0.0;
       for (Index q = qd.offset[f]; q < qd.offset[f + 1]; ++q) {
         uq += qd.weights[q] * 0.5 *
-              (rec_.high_value_left(q, field[i]) + rec_.high_value_right(q, field[i]));
+              (rec.high_value_left(q, field[i]) + rec.high_value_right(q, field[i]));
       }
       d += (uq - (w * u[i][P] + (1.0 - w) * u[i][N])) * s[i];
     }

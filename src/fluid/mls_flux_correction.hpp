@@ -37,6 +37,7 @@
 // The pressure term of rhie_chow.cpp is the high-order jump form of method.md §1.11 for p >= 2
 // (FluidSolver::correct passes the jumps of the pressure reconstructions, rhie_chow.hpp).
 
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -62,6 +63,11 @@ class MlsFluxCorrection {
   // dirichlet (empty: none): boundary faces whose Gauss-point velocities join the stencils.
   MlsFluxCorrection(const mesh::Mesh& mesh, const MlsReconstructionOptions& options,
                     const std::vector<unsigned char>& dirichlet = {});
+  // Uses an existing reconstruction (shared, not copied): FluidSolver passes the momentum
+  // predictor's, built with the same options and velocity Dirichlet mask, so the MLS rows exist
+  // once. Throws InputError for a null reconstruction.
+  explicit MlsFluxCorrection(std::shared_ptr<const MlsFaceReconstruction> reconstruction);
+  const MlsFaceReconstruction& reconstruction() const { return *rec_; }
 
   // flux[f] += dF_f (see above). u: cell velocity; sys: the momentum system of the iteration
   // (relaxation, a~ and time coefficients for kappa_f).
@@ -78,7 +84,8 @@ class MlsFluxCorrection {
                const MomentumSystem* sys, const VectorField& u, const BoundaryFaceData& boundary,
                const BoundaryConditions* bcs, Real t, std::vector<Real>& flux) const;
 
-  MlsFaceReconstruction rec_;  // with the velocity Dirichlet nodes (constructor mask)
+  // With the velocity Dirichlet nodes (constructor mask); possibly shared with the predictor.
+  std::shared_ptr<const MlsFaceReconstruction> rec_;
 };
 
 }  // namespace frazil::fluid

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "../mesh/mesh_test_helpers.hpp"
@@ -319,6 +320,10 @@ TEST(MlsFaceIntegralGradient, ExactCellAverageOfTheGradient) {
   EXPECT_GT(worst, 1e-6);
 }
 
+TEST(MlsFluxCorrection, RejectsANullReconstruction) {
+  EXPECT_THROW(MlsFluxCorrection(std::shared_ptr<const MlsFaceReconstruction>()), InputError);
+}
+
 TEST(MlsFluxCorrection, LinearFluxesBecomeExactFaceIntegrals) {
   const mesh::Mesh m = mesh::make_channel_2d({1.0, 1.0, 9, 8, 1.3, false, std::nullopt});
   const FvGeometry geom = build_fv_geometry(m);
@@ -349,7 +354,14 @@ TEST(MlsFluxCorrection, LinearFluxesBecomeExactFaceIntegrals) {
     MlsReconstructionOptions opt;
     opt.degree = p;
     const MlsFluxCorrection corr(m, opt);
+    // On a shared reconstruction of the same options and mask (FluidSolver's set-up) the
+    // correction is the same, to the bit.
+    const MlsFluxCorrection shared(std::make_shared<const MlsFaceReconstruction>(
+        m, opt, std::vector<unsigned char>(static_cast<std::size_t>(m.n_boundary_faces()), 0)));
+    std::vector<Real> flux_shared = flux;
     corr.apply(m, geom, rho, h, bd, &bcs, 0.0, flux);
+    shared.apply(m, geom, rho, h, bd, &bcs, 0.0, flux_shared);
+    EXPECT_EQ(flux_shared, flux) << "p " << p;
     // Exact face integral by 3-point Gauss-Legendre along the edge (degree 5).
     const Real gl[3][2] = {{0.5 - 0.5 * std::sqrt(0.6), 5.0 / 18},
                            {0.5, 8.0 / 18},
