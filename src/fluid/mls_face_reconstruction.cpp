@@ -37,6 +37,14 @@ void add_monomials(int dim, int m, const Vec3& r, Real w, Real* out) {
   for (int c = 0; c < m; ++c) out[c] += w * monomial(dim, c, r);
 }
 
+// Rows are filled by push_back: give back the spare capacity (up to half of the row memory).
+template <class R>
+void shrink(R& rows) {
+  rows.offset.shrink_to_fit();
+  rows.column.shrink_to_fit();
+  rows.coeff.shrink_to_fit();
+}
+
 }  // namespace
 
 std::vector<Real> cell_central_moments(const mesh::Mesh& mesh, int degree) {
@@ -174,7 +182,9 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
   const mls::Stencils cell_st = builder.build(centroids, so, near);
   std::vector<Index> self(static_cast<std::size_t>(n_cells_));
   std::iota(self.begin(), self.end(), 0);
-  cell_op_ = mls::build_operator(builder, cell_st, centroids, centroids, self, oo, node_moments);
+  const mls::MlsOperator cell_op =
+      mls::build_operator(builder, cell_st, centroids, centroids, self, oo, node_moments);
+  cell_stats_ = cell_op.stats();
 
   // Gradients at Gauss points: stencil and kernel centred at x_G, degree pg.
   const Index ng = n_gauss();
@@ -195,12 +205,26 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
       }
     }
   }
-  const mls::Stencils gauss_st = builder.build(quad_.points, so, gnear);
-  std::vector<Index> gself(static_cast<std::size_t>(ng));
-  std::iota(gself.begin(), gself.end(), 0);
-  oo.shape.max_derivative = 1;
-  gauss_op_ =
-      mls::build_operator(builder, gauss_st, quad_.points, quad_.points, gself, oo, node_moments);
+  if (!options.values_only) {
+    const mls::Stencils gauss_st = builder.build(quad_.points, so, gnear);
+    std::vector<Index> gself(static_cast<std::size_t>(ng));
+    std::iota(gself.begin(), gself.end(), 0);
+    oo.shape.max_derivative = 1;
+    const mls::MlsOperator gauss_op =
+        mls::build_operator(builder, gauss_st, quad_.points, quad_.points, gself, oo, node_moments);
+    gauss_stats_ = gauss_op.stats();
+    // Keep the gradient components (1..dim) only: the value (component 0) is not used.
+    const auto off = gauss_op.offsets();
+    grad_offset_.assign(off.begin(), off.end());
+    grad_column_.resize(static_cast<std::size_t>(gauss_op.n_nonzeros()));
+    grad_coeff_.resize(grad_column_.size() * static_cast<std::size_t>(dim_));
+    for (Index nz = 0; nz < gauss_op.n_nonzeros(); ++nz) {
+      grad_column_[nz] = gauss_op.column(nz);
+      for (int k = 0; k < dim_; ++k) {
+        grad_coeff_[static_cast<std::size_t>(nz) * dim_ + k] = gauss_op.coefficient(nz, 1 + k);
+      }
+    }
+  }
 
   // Jump term of gradient(): eta n / ((x_N - x_P) . n), or / ((x_f - x_P) . n) on Dirichlet faces.
   if (!(options.gradient_damping >= 0.0)) {
@@ -210,7 +234,8 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
   damping_.assign(static_cast<std::size_t>(ng), Vec3::Zero());
   boundary_column_.assign(static_cast<std::size_t>(ng), kInvalidIndex);
   for (Index e = 0; e < n_extra(); ++e) boundary_column_[extra_gauss_[e]] = n_cells_ + e;
-  for (Index f = 0; f < mesh.n_faces() && options.gradient_damping > 0.0; ++f) {
+  const bool damped = options.gradient_damping > 0.0 && !options.values_only;
+  for (Index f = 0; f < mesh.n_faces() && damped; ++f) {
     if (f >= ni && dirichlet[static_cast<std::size_t>(f - ni)] == 0) continue;
     if (f < ni && options.damping_walls_only) continue;
     const Vec3 nrm = mesh.face_area_vector(f).normalized();
@@ -232,10 +257,10 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
   std::vector<Index> touched;
   for (Index f = 0; f < mesh.n_faces(); ++f) {
     for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
-      append_side_row(mesh, cell_op_, moments_, p, mesh.owner(f), quad_.points[q], left_, dense,
+      append_side_row(mesh, cell_op, moments_, p, mesh.owner(f), quad_.points[q], left_, dense,
                       marked, touched);
       if (f < ni) {
-        append_side_row(mesh, cell_op_, moments_, p, mesh.neighbour(f), quad_.points[q], right_,
+        append_side_row(mesh, cell_op, moments_, p, mesh.neighbour(f), quad_.points[q], right_,
                         dense, marked, touched);
       } else {
         right_.offset.push_back(static_cast<Index>(right_.column.size()));
@@ -244,27 +269,31 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
   }
   // Side values of degree pg need derivatives up to pg <= 3 (mls/shape_functions.hpp); with
   // pg = 4 the jump term keeps the degree-p side values.
-  if (pg != p && pg <= 3 && options.gradient_damping > 0.0) {
+  shrink(left_);
+  shrink(right_);
+  if (pg != p && pg <= 3 && damped) {
     jump_high_ = true;
     so.degree = pg;
     oo.shape.degree = pg;
     oo.shape.max_derivative = pg;
     moments_high_ = cell_central_moments(mesh, pg);
     const mls::Stencils high_st = builder.build(centroids, so, near);
-    cell_op_high_ =
+    const mls::MlsOperator cell_op_high =
         mls::build_operator(builder, high_st, centroids, centroids, self, oo, node_moments);
     for (Index f = 0; f < mesh.n_faces(); ++f) {
       for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
-        append_side_row(mesh, cell_op_high_, moments_high_, pg, mesh.owner(f), quad_.points[q],
+        append_side_row(mesh, cell_op_high, moments_high_, pg, mesh.owner(f), quad_.points[q],
                         jump_left_, dense, marked, touched);
         if (f < ni) {
-          append_side_row(mesh, cell_op_high_, moments_high_, pg, mesh.neighbour(f),
-                          quad_.points[q], jump_right_, dense, marked, touched);
+          append_side_row(mesh, cell_op_high, moments_high_, pg, mesh.neighbour(f), quad_.points[q],
+                          jump_right_, dense, marked, touched);
         } else {
           jump_right_.offset.push_back(static_cast<Index>(jump_right_.column.size()));
         }
       }
     }
+    shrink(jump_left_);
+    shrink(jump_right_);
   }
 }
 
@@ -316,10 +345,10 @@ Vec3 MlsFaceReconstruction::gradient(Index q, std::span<const Real> field) const
 
 Vec3 MlsFaceReconstruction::mls_gradient(Index q, std::span<const Real> field) const {
   Vec3 g = Vec3::Zero();
-  const auto off = gauss_op_.offsets();
-  for (Index nz = off[q]; nz < off[q + 1]; ++nz) {
-    const Real v = field[gauss_op_.column(nz)];
-    for (int k = 0; k < dim_; ++k) g[k] += gauss_op_.coefficient(nz, 1 + k) * v;
+  for (Index nz = grad_offset_[q]; nz < grad_offset_[q + 1]; ++nz) {
+    const Real v = field[grad_column_[nz]];
+    const Real* c = grad_coeff_.data() + static_cast<std::size_t>(nz) * dim_;
+    for (int k = 0; k < dim_; ++k) g[k] += c[k] * v;
   }
   return g;
 }

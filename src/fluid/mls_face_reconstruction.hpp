@@ -50,7 +50,11 @@
 // [cell values (n_cells) ..., values at the Dirichlet Gauss points (n_extra)].
 //
 // Rows are stored per global Gauss point q of mesh::face_quadrature(mesh, p): left = from the
-// owner, right = from the neighbour (empty on boundary faces).
+// owner, right = from the neighbour (empty on boundary faces). Memory (issue #6, 3D p = 2 holds
+// ~150 kB per hex): only what the evaluations use is kept. The centroid-derivative operators
+// are dropped once the side rows are built from them (their statistics stay), the Gauss-point
+// gradient rows keep the dim gradient coefficients and not the value, and values_only (the
+// face-integral pressure gradient, mls_gradient.hpp) builds the degree-p side rows alone.
 //
 // Usage:
 //   MlsFaceReconstruction rec(mesh, {.degree = 2}, dirichlet_mask);
@@ -80,6 +84,9 @@ struct MlsReconstructionOptions {
   int gradient_degree = 0;          // MLS degree of the Gauss-point gradients (p..4), 0 = p
   bool complete_ties = false;       // stencils take the whole shell of tied nodes (mls/stencil.hpp)
   bool damping_walls_only = false;  // jump term on Dirichlet boundary faces only
+  // Side values only: no Gauss-point gradients and no jump rows (gradient(), mls_gradient()
+  // must not be called; high_value_* give the degree-p values). The side values are the same.
+  bool values_only = false;
 };
 
 // Central moments <(x - x_c)^a>_c of every cell for |a| <= degree, ordered like the MLS basis
@@ -116,13 +123,14 @@ class MlsFaceReconstruction {
   Real high_value_right(Index q, std::span<const Real> field) const {
     return dot(jump_high_ ? jump_right_ : right_, q, field);
   }
-  // Damped gradient (see above); mls_gradient: the MLS part alone.
+  // Damped gradient (see above); mls_gradient: the MLS part alone. Not with values_only.
   Vec3 gradient(Index q, std::span<const Real> field) const;
   Vec3 mls_gradient(Index q, std::span<const Real> field) const;
 
   // Statistics of the two MLS batches (centroid derivatives, Gauss-point gradients).
-  const mls::MlsStats& cell_stats() const { return cell_op_.stats(); }
-  const mls::MlsStats& gauss_stats() const { return gauss_op_.stats(); }
+  // (values_only: gauss_stats() is empty.)
+  const mls::MlsStats& cell_stats() const { return cell_stats_; }
+  const mls::MlsStats& gauss_stats() const { return gauss_stats_; }
 
  private:
   struct Rows {
@@ -147,13 +155,16 @@ class MlsFaceReconstruction {
   std::vector<Index> extra_gauss_, extra_face_;
   std::vector<Vec3> extra_points_;
   std::vector<Real> moments_;  // cell_central_moments of degree p
-  mls::MlsOperator cell_op_;   // rows = cells: derivatives up to order p at the centroids
-  mls::MlsOperator gauss_op_;  // rows = Gauss points: value and gradient at x_G
+  // Statistics of the centroid-derivative operator (derivatives up to order p at the
+  // centroids; the side rows are built from it) and of the Gauss-point gradient operator.
+  mls::MlsStats cell_stats_, gauss_stats_;
+  // Gauss-point MLS gradient rows: coefficient of d/dx_k at grad_coeff_[nz * dim_ + k].
+  std::vector<Index> grad_offset_{0}, grad_column_;
+  std::vector<Real> grad_coeff_;
   Rows left_, right_;
   // Jump term from degree-gradient_degree side reconstructions (only when that degree > p
   // and gradient_damping > 0): O(h^(pg+1)) jump, so the damping keeps the cubic gradient's order.
   bool jump_high_ = false;
-  mls::MlsOperator cell_op_high_;
   std::vector<Real> moments_high_;
   Rows jump_left_, jump_right_;
   // Per Gauss point: eta n / d of the jump term (zero on boundary faces without a Dirichlet

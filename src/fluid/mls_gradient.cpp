@@ -3,11 +3,20 @@
 #include <algorithm>
 
 namespace frazil::fluid {
+namespace {
+
+// The face integral takes the degree-p side values only: no Gauss-point gradients, no jump rows.
+MlsReconstructionOptions values_only(MlsReconstructionOptions options) {
+  options.values_only = true;
+  return options;
+}
+
+}  // namespace
 
 MlsFaceIntegralGradient::MlsFaceIntegralGradient(const mesh::Mesh& mesh,
                                                  const MlsReconstructionOptions& options,
                                                  const std::vector<unsigned char>& dirichlet)
-    : mesh_(&mesh), dirichlet_(dirichlet), rec_(mesh, options, dirichlet) {}
+    : mesh_(&mesh), dirichlet_(dirichlet), rec_(mesh, values_only(options), dirichlet) {}
 
 std::vector<Real> MlsFaceIntegralGradient::columns(std::span<const Real> cell_values,
                                                    std::span<const Real> boundary_values) const {

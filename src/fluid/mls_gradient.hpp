@@ -15,7 +15,8 @@
 // Gauss points and MLS nodes: exact for a constant value along the face (pressure outlets);
 // a varying Dirichlet pressure is reproduced to the midpoint rule only. Implements
 // GradientOperator, so it replaces the least-squares gradient of the solver
-// for p >= 2 (fluid_solver.cpp, ensure_operators).
+// for p >= 2 (fluid_solver.cpp, ensure_operators). Its reconstruction is built values_only (the
+// side values alone: no Gauss-point gradients, no jump rows; mls_face_reconstruction.hpp).
 //
 // face_jumps gives, per internal face, the face mean of the jump of the two reconstructions,
 //   J_f = sum_G w_G [phi_R(x_G) - phi_L(x_G)]     (weights summing to 1),

@@ -215,6 +215,38 @@ TEST(MlsFaceReconstruction, CellMomentsOfAUnitSquareCell) {
   for (int k = 0; k < 10; ++k) EXPECT_NEAR(mu[k], expected[k], 1e-14) << k;
 }
 
+// values_only (the pressure's face-integral gradient) skips the Gauss-point gradients and the
+// jump rows but leaves the side values as they are, to the bit: hexes and quads with the
+// solver's p = 2 setting (cubic gradients and jump rows, fluid_solver.cpp) and p = 3.
+TEST(MlsFaceReconstruction, ValuesOnlyKeepsTheSideValues) {
+  for (const char* name : {"hexes", "jittered_quads"}) {
+    const mesh::Mesh m = make_mesh(name);
+    std::vector<unsigned char> mask(static_cast<std::size_t>(m.n_boundary_faces()), 0);
+    for (std::size_t k = 0; k < mask.size(); k += 2) mask[k] = 1;
+    for (const int p : {2, 3}) {
+      MlsReconstructionOptions opt;
+      opt.degree = p;
+      if (p == 2) {
+        opt.gradient_degree = 3;
+        opt.complete_ties = true;
+        opt.gradient_damping = 4.0 / 3.0;
+      }
+      const MlsFaceReconstruction full(m, opt, mask);
+      opt.values_only = true;
+      const MlsFaceReconstruction values(m, opt, mask);
+      EXPECT_GT(full.gauss_stats().n_points, 0);
+      EXPECT_EQ(values.gauss_stats().n_points, 0);
+      ASSERT_EQ(values.n_columns(), full.n_columns());
+      std::vector<Real> field(static_cast<std::size_t>(full.n_columns()));
+      for (std::size_t k = 0; k < field.size(); ++k) field[k] = std::sin(1.0 + 0.7 * k);
+      for (Index q = 0; q < full.n_gauss(); ++q) {
+        ASSERT_EQ(values.value_left(q, field), full.value_left(q, field)) << name << " q " << q;
+        ASSERT_EQ(values.value_right(q, field), full.value_right(q, field)) << name << " q " << q;
+      }
+    }
+  }
+}
+
 TEST(MlsFaceReconstruction, RejectsBadInput) {
   const mesh::Mesh m = mesh::make_channel_2d({1.0, 1.0, 4, 4, 1.0, false, std::nullopt});
   const std::vector<unsigned char> mask(static_cast<std::size_t>(m.n_boundary_faces()), 0);
