@@ -37,6 +37,9 @@ void add_monomials(int dim, int m, const Vec3& r, Real w, Real* out) {
   for (int c = 0; c < m; ++c) out[c] += w * monomial(dim, c, r);
 }
 
+// Gauss points per batch of the Gauss-point gradient operator.
+constexpr Index kGaussChunk = 8192;
+
 // Rows are filled by push_back: give back the spare capacity (up to half of the row memory).
 template <class R>
 void shrink(R& rows) {
@@ -210,20 +213,30 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
     std::vector<Index> gself(static_cast<std::size_t>(ng));
     std::iota(gself.begin(), gself.end(), 0);
     oo.shape.max_derivative = 1;
-    const mls::MlsOperator gauss_op =
-        mls::build_operator(builder, gauss_st, quad_.points, quad_.points, gself, oo, node_moments);
-    gauss_stats_ = gauss_op.stats();
-    // Keep the gradient components (1..dim) only: the value (component 0) is not used.
-    const auto off = gauss_op.offsets();
-    grad_offset_.assign(off.begin(), off.end());
-    grad_column_.resize(static_cast<std::size_t>(gauss_op.n_nonzeros()));
-    grad_coeff_.resize(grad_column_.size() * static_cast<std::size_t>(dim_));
-    for (Index nz = 0; nz < gauss_op.n_nonzeros(); ++nz) {
-      grad_column_[nz] = gauss_op.column(nz);
-      for (int k = 0; k < dim_; ++k) {
-        grad_coeff_[static_cast<std::size_t>(nz) * dim_ + k] = gauss_op.coefficient(nz, 1 + k);
+    // Built kGaussChunk rows at a time (rows are independent, so the result is the same) and
+    // kept as the gradient components (1..dim) only, the value (component 0) being unused:
+    // the full operator would briefly hold 4/3 of the kept rows on top of them.
+    grad_column_.reserve(gauss_st.nodes.size());
+    grad_coeff_.reserve(gauss_st.nodes.size() * static_cast<std::size_t>(dim_));
+    const std::span<const Vec3> points(quad_.points);
+    const std::span<const Index> owners(gself);
+    for (Index q0 = 0; q0 < ng; q0 += kGaussChunk) {
+      const auto nq = static_cast<std::size_t>(std::min(kGaussChunk, ng - q0));
+      const mls::MlsOperator op =
+          mls::build_operator(builder, gauss_st, points, points.subspan(q0, nq),
+                              owners.subspan(q0, nq), oo, node_moments);
+      gauss_stats_.merge(op.stats());
+      const auto off = op.offsets();
+      for (std::size_t r = 0; r < nq; ++r) {
+        for (Index nz = off[r]; nz < off[r + 1]; ++nz) {
+          grad_column_.push_back(op.column(nz));
+          for (int k = 0; k < dim_; ++k) grad_coeff_.push_back(op.coefficient(nz, 1 + k));
+        }
+        grad_offset_.push_back(static_cast<Index>(grad_column_.size()));
       }
     }
+    grad_column_.shrink_to_fit();
+    grad_coeff_.shrink_to_fit();
   }
 
   // Jump term of gradient(): eta n / ((x_N - x_P) . n), or / ((x_f - x_P) . n) on Dirichlet faces.
