@@ -40,14 +40,6 @@ void add_monomials(int dim, int m, const Vec3& r, Real w, Real* out) {
 // Gauss points per batch of the Gauss-point gradient operator.
 constexpr Index kGaussChunk = 8192;
 
-// Rows are filled by push_back: give back the spare capacity (up to half of the row memory).
-template <class R>
-void shrink(R& rows) {
-  rows.offset.shrink_to_fit();
-  rows.column.shrink_to_fit();
-  rows.coeff.shrink_to_fit();
-}
-
 }  // namespace
 
 std::vector<Real> cell_central_moments(const mesh::Mesh& mesh, int degree) {
@@ -165,10 +157,10 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
 
   // Node moments: cells by quadrature, extra points are point values (1, 0, ...).
   const int m = mls::basis_size(dim_, p);
-  moments_ = cell_central_moments(mesh, p);
+  const std::vector<Real> moments = cell_central_moments(mesh, p);
   std::vector<Real> node_moments;
   if (options.averaged_basis) {
-    node_moments = moments_;
+    node_moments = moments;
     node_moments.resize(static_cast<std::size_t>(builder.n_total()) * m, 0.0);
     for (Index e = 0; e < n_extra(); ++e) {
       node_moments[static_cast<std::size_t>(n_cells_ + e) * m] = 1.0;
@@ -185,9 +177,12 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
   const mls::Stencils cell_st = builder.build(centroids, so, near);
   std::vector<Index> self(static_cast<std::size_t>(n_cells_));
   std::iota(self.begin(), self.end(), 0);
-  const mls::MlsOperator cell_op =
-      mls::build_operator(builder, cell_st, centroids, centroids, self, oo, node_moments);
-  cell_stats_ = cell_op.stats();
+  {
+    const mls::MlsOperator cell_op =
+        mls::build_operator(builder, cell_st, centroids, centroids, self, oo, node_moments);
+    cell_stats_ = cell_op.stats();
+    build_side(mesh, cell_op, moments, p, low_);
+  }
 
   // Gradients at Gauss points: stencil and kernel centred at x_G, degree pg.
   const Index ng = n_gauss();
@@ -264,102 +259,97 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
     }
   }
 
-  // Side rows.
-  std::vector<Real> dense(static_cast<std::size_t>(n_columns()), 0.0);
-  std::vector<std::uint8_t> marked(dense.size(), 0);
-  std::vector<Index> touched;
-  for (Index f = 0; f < mesh.n_faces(); ++f) {
-    for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
-      append_side_row(mesh, cell_op, moments_, p, mesh.owner(f), quad_.points[q], left_, dense,
-                      marked, touched);
-      if (f < ni) {
-        append_side_row(mesh, cell_op, moments_, p, mesh.neighbour(f), quad_.points[q], right_,
-                        dense, marked, touched);
-      } else {
-        right_.offset.push_back(static_cast<Index>(right_.column.size()));
-      }
-    }
-  }
   // Side values of degree pg need derivatives up to pg <= 3 (mls/shape_functions.hpp); with
   // pg = 4 the jump term keeps the degree-p side values.
-  shrink(left_);
-  shrink(right_);
   if (pg != p && pg <= 3 && damped) {
     jump_high_ = true;
     so.degree = pg;
     oo.shape.degree = pg;
     oo.shape.max_derivative = pg;
-    moments_high_ = cell_central_moments(mesh, pg);
     const mls::Stencils high_st = builder.build(centroids, so, near);
     const mls::MlsOperator cell_op_high =
         mls::build_operator(builder, high_st, centroids, centroids, self, oo, node_moments);
-    for (Index f = 0; f < mesh.n_faces(); ++f) {
-      for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
-        append_side_row(mesh, cell_op_high, moments_high_, pg, mesh.owner(f), quad_.points[q],
-                        jump_left_, dense, marked, touched);
-        if (f < ni) {
-          append_side_row(mesh, cell_op_high, moments_high_, pg, mesh.neighbour(f), quad_.points[q],
-                          jump_right_, dense, marked, touched);
-        } else {
-          jump_right_.offset.push_back(static_cast<Index>(jump_right_.column.size()));
+    build_side(mesh, cell_op_high, cell_central_moments(mesh, pg), pg, high_);
+  }
+}
+
+void MlsFaceReconstruction::build_side(const mesh::Mesh& mesh, const mls::MlsOperator& op,
+                                       const std::vector<Real>& moments, int degree,
+                                       Side& sd) const {
+  const int m = mls::basis_size(dim_, degree);
+  const int nd = m - 1;
+  sd.n_deriv = nd;
+  const auto off = op.offsets();
+  sd.offset.assign(off.begin(), off.end());
+  sd.column.resize(static_cast<std::size_t>(op.n_nonzeros()));
+  sd.coeff.resize(sd.column.size() * static_cast<std::size_t>(nd));
+  for (Index nz = 0; nz < op.n_nonzeros(); ++nz) {
+    sd.column[nz] = op.column(nz);
+    for (int c = 1; c < m; ++c) {
+      sd.coeff[static_cast<std::size_t>(nz) * nd + c - 1] = op.coefficient(nz, c);
+    }
+  }
+  // Taylor factors [(x_G - x_C)^a - <(x - x_C)^a>_C] / a! of both sides of every Gauss point.
+  const Index ni = mesh.n_internal_faces();
+  const auto slots = static_cast<std::size_t>(2 * n_gauss());
+  sd.cell.assign(slots, kInvalidIndex);
+  sd.taylor.assign(slots * nd, 0.0);
+  for (Index f = 0; f < mesh.n_faces(); ++f) {
+    for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
+      for (int side = 0; side < (f < ni ? 2 : 1); ++side) {
+        const Index cell = side == 0 ? mesh.owner(f) : mesh.neighbour(f);
+        const Index slot = 2 * q + side;
+        sd.cell[slot] = cell;
+        const Vec3 r = quad_.points[q] - mesh.cell_centroid(cell);
+        const Real* mu = moments.data() + static_cast<std::size_t>(cell) * m;
+        Real* t = sd.taylor.data() + static_cast<std::size_t>(slot) * nd;
+        for (int c = 1; c < m; ++c) {
+          t[c - 1] = (monomial(dim_, c, r) - mu[c]) / factorial_of(dim_, c);
         }
       }
     }
-    shrink(jump_left_);
-    shrink(jump_right_);
   }
 }
 
-void MlsFaceReconstruction::append_side_row(const mesh::Mesh& mesh, const mls::MlsOperator& op,
-                                            const std::vector<Real>& moments, int degree,
-                                            Index cell, const Vec3& x, Rows& rows,
-                                            std::vector<Real>& dense,
-                                            std::vector<std::uint8_t>& marked,
-                                            std::vector<Index>& touched) const {
-  const int m = mls::basis_size(dim_, degree);
-  const Vec3 r = x - mesh.cell_centroid(cell);
-  const Real* mu = moments.data() + static_cast<std::size_t>(cell) * m;
-  std::array<Real, mls::kMaxBasisSize> taylor{};
-  for (int c = 1; c < m; ++c) taylor[c] = (monomial(dim_, c, r) - mu[c]) / factorial_of(dim_, c);
-  touched.clear();
-  auto add = [&](Index col, Real v) {  // marked[]: a linear, not quadratic, duplicate check
-    if (!marked[col]) {
-      marked[col] = 1;
-      touched.push_back(col);
+void MlsFaceReconstruction::derivatives_of(const Side& sd, std::span<const Real> values,
+                                           std::vector<Real>& out) const {
+  const int nd = sd.n_deriv;
+  out.assign(static_cast<std::size_t>(n_cells_) * nd, 0.0);
+  for (Index c = 0; c < n_cells_; ++c) {
+    Real* d = out.data() + static_cast<std::size_t>(c) * nd;
+    for (Index nz = sd.offset[c]; nz < sd.offset[c + 1]; ++nz) {
+      const Real v = values[sd.column[nz]];
+      const Real* a = sd.coeff.data() + static_cast<std::size_t>(nz) * nd;
+      for (int k = 0; k < nd; ++k) d[k] += a[k] * v;
     }
-    dense[col] += v;
-  };
-  add(cell, 1.0);
-  const auto off = op.offsets();
-  for (Index nz = off[cell]; nz < off[cell + 1]; ++nz) {
-    Real v = 0.0;
-    for (int c = 1; c < m; ++c) v += op.coefficient(nz, c) * taylor[c];
-    add(op.column(nz), v);
   }
-  std::sort(touched.begin(), touched.end());
-  for (const Index col : touched) {
-    rows.column.push_back(col);
-    rows.coeff.push_back(dense[col]);
-    dense[col] = 0.0;
-    marked[col] = 0;
-  }
-  rows.offset.push_back(static_cast<Index>(rows.column.size()));
 }
 
-Vec3 MlsFaceReconstruction::gradient(Index q, std::span<const Real> field) const {
-  Vec3 g = mls_gradient(q, field);
+void MlsFaceReconstruction::prepare(MlsField& field) const {
+  if (static_cast<Index>(field.values.size()) != n_columns()) {
+    throw InputError("fluid MLS reconstruction: field has " + std::to_string(field.values.size()) +
+                     " values for " + std::to_string(n_columns()) + " columns");
+  }
+  derivatives_of(low_, field.values, field.derivatives);
+  if (jump_high_) {
+    derivatives_of(high_, field.values, field.high_derivatives);
+  } else {
+    field.high_derivatives.clear();
+  }
+}
+
+Vec3 MlsFaceReconstruction::gradient(Index q, const MlsField& field) const {
+  Vec3 g = mls_gradient(q, field.values);
   if (damping_[q].isZero()) return g;
   const Index b = boundary_column_[q];
-  const Rows& lr = jump_high_ ? jump_left_ : left_;
-  const Rows& rr = jump_high_ ? jump_right_ : right_;
-  const Real right = b != kInvalidIndex ? field[b] : dot(rr, q, field);
-  return g + (right - dot(lr, q, field)) * damping_[q];
+  const Real right = b != kInvalidIndex ? field.values[b] : high_value_right(q, field);
+  return g + (right - high_value_left(q, field)) * damping_[q];
 }
 
-Vec3 MlsFaceReconstruction::mls_gradient(Index q, std::span<const Real> field) const {
+Vec3 MlsFaceReconstruction::mls_gradient(Index q, std::span<const Real> values) const {
   Vec3 g = Vec3::Zero();
   for (Index nz = grad_offset_[q]; nz < grad_offset_[q + 1]; ++nz) {
-    const Real v = field[grad_column_[nz]];
+    const Real v = values[grad_column_[nz]];
     const Real* c = grad_coeff_.data() + static_cast<std::size_t>(nz) * dim_;
     for (int k = 0; k < dim_; ++k) g[k] += c[k] * v;
   }

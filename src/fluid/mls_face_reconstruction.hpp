@@ -49,16 +49,23 @@
 // (k x 1.5 for cells within two layers of the boundary). A field is laid out as
 // [cell values (n_cells) ..., values at the Dirichlet Gauss points (n_extra)].
 //
-// Rows are stored per global Gauss point q of mesh::face_quadrature(mesh, p): left = from the
-// owner, right = from the neighbour (empty on boundary faces). Memory (issue #6, 3D p = 2 holds
-// ~150 kB per hex): only what the evaluations use is kept. The centroid-derivative operators
-// are dropped once the side rows are built from them (their statistics stay), the Gauss-point
-// gradient rows keep the dim gradient coefficients and not the value, and values_only (the
-// face-integral pressure gradient, mls_gradient.hpp) builds the degree-p side rows alone.
+// Side values per global Gauss point q of mesh::face_quadrature(mesh, p): left = from the
+// owner, right = from the neighbour (none on boundary faces). They are evaluated at run time
+// from the centroid derivatives: prepare() computes (D^a u)_C of every cell once per field
+// (one sparse row of basis_size - 1 coefficients per stencil node), then a side value is u_C
+// plus the dot product of the stored Taylor factors [(x_G - x_C)^a - <(x - x_C)^a>_C] / a! with
+// them. Memory (issue #6): one row per cell instead of a row per Gauss point and side (24 per
+// hex); the flops per field are about the same or fewer (24 side values per hex against 9 or
+// 19 derivatives per stencil node). The sums are those of the precomputed rows in another
+// order: the same to round-off. The Gauss-point gradient rows keep the dim gradient
+// coefficients (not the value) and values_only (the face-integral pressure gradient,
+// mls_gradient.hpp) builds no Gauss-point gradients and no jump term.
 //
 // Usage:
 //   MlsFaceReconstruction rec(mesh, {.degree = 2}, dirichlet_mask);
-//   std::vector<Real> field(rec.n_columns());      // cells, then rec.extra_point(e) values
+//   MlsField field;
+//   field.values.resize(rec.n_columns());          // cells, then rec.extra_point(e) values
+//   rec.prepare(field);                            // after every change of field.values
 //   for q in rec.quadrature().offset[f] .. offset[f+1]:
 //     Real uL = rec.value_left(q, field), uR = rec.value_right(q, field);
 //     Vec3 g = rec.gradient(q, field);
@@ -94,6 +101,13 @@ struct MlsReconstructionOptions {
 // 7-point degree-5 rule; 3D: face fans into tetrahedra with the cell centroid, degree-3 rule.
 std::vector<Real> cell_central_moments(const mesh::Mesh& mesh, int degree);
 
+// A cell field laid out for MlsFaceReconstruction and its centroid derivatives (prepare()).
+struct MlsField {
+  std::vector<Real> values;            // n_columns(): cells, then the Dirichlet point values
+  std::vector<Real> derivatives;       // (D^a u)_C, 1 <= |a| <= p, per cell
+  std::vector<Real> high_derivatives;  // the same to the jump term's degree (if it has its own)
+};
+
 class MlsFaceReconstruction {
  public:
   // dirichlet[fb] != 0 (fb = f - n_internal) marks the boundary faces whose Gauss points carry
@@ -112,20 +126,31 @@ class MlsFaceReconstruction {
   Index extra_face(Index e) const { return extra_face_[e]; }
   const Vec3& extra_point(Index e) const { return extra_points_[e]; }
 
-  // field.size() == n_columns().
-  Real value_left(Index q, std::span<const Real> field) const { return dot(left_, q, field); }
-  Real value_right(Index q, std::span<const Real> field) const { return dot(right_, q, field); }
-  // The side values of the jump term: of the gradient degree when it has its own side rows
-  // (p < gradient_degree <= 3 and eta > 0, see jump_high_), else the degree-p ones above.
-  Real high_value_left(Index q, std::span<const Real> field) const {
-    return dot(jump_high_ ? jump_left_ : left_, q, field);
+  // Computes field.derivatives (and high_derivatives) from field.values (size n_columns(),
+  // else InputError). The evaluations below need a prepared field.
+  void prepare(MlsField& field) const;
+
+  Real value_left(Index q, const MlsField& field) const {
+    return side_value(low_, 2 * q, field.values, field.derivatives);
   }
-  Real high_value_right(Index q, std::span<const Real> field) const {
-    return dot(jump_high_ ? jump_right_ : right_, q, field);
+  Real value_right(Index q, const MlsField& field) const {
+    return side_value(low_, 2 * q + 1, field.values, field.derivatives);
   }
-  // Damped gradient (see above); mls_gradient: the MLS part alone. Not with values_only.
-  Vec3 gradient(Index q, std::span<const Real> field) const;
-  Vec3 mls_gradient(Index q, std::span<const Real> field) const;
+  // The side values of the jump term: of the gradient degree when it has its own side
+  // reconstructions (p < gradient_degree <= 3 and eta > 0, see jump_high_), else the degree-p
+  // ones above.
+  Real high_value_left(Index q, const MlsField& field) const {
+    return jump_high_ ? side_value(high_, 2 * q, field.values, field.high_derivatives)
+                      : value_left(q, field);
+  }
+  Real high_value_right(Index q, const MlsField& field) const {
+    return jump_high_ ? side_value(high_, 2 * q + 1, field.values, field.high_derivatives)
+                      : value_right(q, field);
+  }
+  // Damped gradient (see above); mls_gradient: the MLS part alone (field.values only). Not
+  // with values_only.
+  Vec3 gradient(Index q, const MlsField& field) const;
+  Vec3 mls_gradient(Index q, std::span<const Real> values) const;
 
   // Statistics of the two MLS batches (centroid derivatives, Gauss-point gradients).
   // (values_only: gauss_stats() is empty.)
@@ -133,20 +158,30 @@ class MlsFaceReconstruction {
   const mls::MlsStats& gauss_stats() const { return gauss_stats_; }
 
  private:
-  struct Rows {
-    std::vector<Index> offset{0};
-    std::vector<Index> column;
+  // One side reconstruction of degree `degree`: centroid derivative rows (coefficient of
+  // component c = 1..n-1 of node nz at coeff[nz * (n - 1) + c - 1], n = basis_size) and, per
+  // Gauss point and side s (slot 2 q + s), the side cell (kInvalidIndex: none) and its Taylor
+  // factors at taylor[slot * (n - 1) ...].
+  struct Side {
+    int n_deriv = 0;  // basis_size - 1
+    std::vector<Index> offset{0}, column;
     std::vector<Real> coeff;
+    std::vector<Index> cell;
+    std::vector<Real> taylor;
   };
-  static Real dot(const Rows& r, Index q, std::span<const Real> field) {
+  static Real side_value(const Side& sd, Index slot, std::span<const Real> values,
+                         std::span<const Real> derivatives) {
+    const Index c = sd.cell[slot];
+    if (c == kInvalidIndex) return 0.0;
+    const Real* t = sd.taylor.data() + static_cast<std::size_t>(slot) * sd.n_deriv;
+    const Real* d = derivatives.data() + static_cast<std::size_t>(c) * sd.n_deriv;
     Real s = 0.0;
-    for (Index k = r.offset[q]; k < r.offset[q + 1]; ++k) s += r.coeff[k] * field[r.column[k]];
-    return s;
+    for (int k = 0; k < sd.n_deriv; ++k) s += t[k] * d[k];
+    return values[c] + s;
   }
-  void append_side_row(const mesh::Mesh& mesh, const mls::MlsOperator& op,
-                       const std::vector<Real>& moments, int degree, Index cell, const Vec3& x,
-                       Rows& rows, std::vector<Real>& dense, std::vector<std::uint8_t>& marked,
-                       std::vector<Index>& touched) const;
+  void build_side(const mesh::Mesh& mesh, const mls::MlsOperator& op,
+                  const std::vector<Real>& moments, int degree, Side& sd) const;
+  void derivatives_of(const Side& sd, std::span<const Real> values, std::vector<Real>& out) const;
 
   MlsReconstructionOptions options_;
   Index n_cells_ = 0;
@@ -154,19 +189,17 @@ class MlsFaceReconstruction {
   mesh::FaceQuadrature quad_;
   std::vector<Index> extra_gauss_, extra_face_;
   std::vector<Vec3> extra_points_;
-  std::vector<Real> moments_;  // cell_central_moments of degree p
   // Statistics of the centroid-derivative operator (derivatives up to order p at the
-  // centroids; the side rows are built from it) and of the Gauss-point gradient operator.
+  // centroids) and of the Gauss-point gradient operator.
   mls::MlsStats cell_stats_, gauss_stats_;
   // Gauss-point MLS gradient rows: coefficient of d/dx_k at grad_coeff_[nz * dim_ + k].
   std::vector<Index> grad_offset_{0}, grad_column_;
   std::vector<Real> grad_coeff_;
-  Rows left_, right_;
+  Side low_;  // degree p
   // Jump term from degree-gradient_degree side reconstructions (only when that degree > p
   // and gradient_damping > 0): O(h^(pg+1)) jump, so the damping keeps the cubic gradient's order.
   bool jump_high_ = false;
-  std::vector<Real> moments_high_;
-  Rows jump_left_, jump_right_;
+  Side high_;
   // Per Gauss point: eta n / d of the jump term (zero on boundary faces without a Dirichlet
   // node) and the Dirichlet column of the point (kInvalidIndex: internal face or none).
   std::vector<Vec3> damping_;

@@ -66,11 +66,13 @@ void MlsFluxCorrection::correct(const mesh::Mesh& mesh, const FvGeometry& geom, 
   const auto& qd = rec.quadrature();
   const std::vector<Vec3> ub = boundary_gauss_velocity(mesh, qd, boundary, bcs, t);
   const Index nc = mesh.n_cells();
-  std::array<std::vector<Real>, 3> field;
+  std::array<MlsField, 3> field;
   for (int i = 0; i < dim; ++i) {
-    field[i].assign(u[i].begin(), u[i].end());
-    field[i].resize(static_cast<std::size_t>(rec.n_columns()));
-    for (Index e = 0; e < rec.n_extra(); ++e) field[i][nc + e] = ub[rec.extra_gauss(e)][i];
+    auto& v = field[i].values;
+    v.assign(u[i].begin(), u[i].end());
+    v.resize(static_cast<std::size_t>(rec.n_columns()));
+    for (Index e = 0; e < rec.n_extra(); ++e) v[nc + e] = ub[rec.extra_gauss(e)][i];
+    rec.prepare(field[i]);
   }
   for (Index f = 0; f < ni; ++f) {
     const Index P = mesh.owner(f), N = mesh.neighbour(f);

@@ -18,22 +18,24 @@ MlsFaceIntegralGradient::MlsFaceIntegralGradient(const mesh::Mesh& mesh,
                                                  const std::vector<unsigned char>& dirichlet)
     : mesh_(&mesh), dirichlet_(dirichlet), rec_(mesh, values_only(options), dirichlet) {}
 
-std::vector<Real> MlsFaceIntegralGradient::columns(std::span<const Real> cell_values,
-                                                   std::span<const Real> boundary_values) const {
+MlsField MlsFaceIntegralGradient::columns(std::span<const Real> cell_values,
+                                          std::span<const Real> boundary_values) const {
   const Index nc = mesh_->n_cells();
   const Index ni = mesh_->n_internal_faces();
-  std::vector<Real> field(static_cast<std::size_t>(rec_.n_columns()));
-  std::copy(cell_values.begin(), cell_values.begin() + nc, field.begin());
+  MlsField field;
+  field.values.resize(static_cast<std::size_t>(rec_.n_columns()));
+  std::copy(cell_values.begin(), cell_values.begin() + nc, field.values.begin());
   for (Index e = 0; e < rec_.n_extra(); ++e) {
-    field[nc + e] = boundary_values[rec_.extra_face(e) - ni];
+    field.values[nc + e] = boundary_values[rec_.extra_face(e) - ni];
   }
+  rec_.prepare(field);
   return field;
 }
 
 void MlsFaceIntegralGradient::face_jumps(std::span<const Real> cell_values,
                                          std::span<const Real> boundary_values,
                                          std::span<Real> jump) const {
-  const std::vector<Real> field = columns(cell_values, boundary_values);
+  const MlsField field = columns(cell_values, boundary_values);
   const auto& qd = rec_.quadrature();
   for (Index f = 0; f < mesh_->n_internal_faces(); ++f) {
     Real j = 0.0;
@@ -50,7 +52,7 @@ void MlsFaceIntegralGradient::apply(std::span<const Real> cell_values,
   const mesh::Mesh& m = *mesh_;
   const Index nc = m.n_cells();
   const Index ni = m.n_internal_faces();
-  const std::vector<Real> field = columns(cell_values, boundary_values);
+  const MlsField field = columns(cell_values, boundary_values);
   std::fill(grad.begin(), grad.begin() + nc, Vec3::Zero());
   const auto& qd = rec_.quadrature();
   for (Index f = 0; f < m.n_faces(); ++f) {

@@ -46,8 +46,8 @@ class MlsFaceIntegralGradient final : public GradientOperator {
 
  private:
   // [cell values, boundary values at the Dirichlet nodes]: the layout of rec_.
-  std::vector<Real> columns(std::span<const Real> cell_values,
-                            std::span<const Real> boundary_values) const;
+  // Prepared (MlsFaceReconstruction::prepare).
+  MlsField columns(std::span<const Real> cell_values, std::span<const Real> boundary_values) const;
   const mesh::Mesh* mesh_;
   std::vector<unsigned char> dirichlet_;
   MlsFaceReconstruction rec_;

@@ -46,16 +46,17 @@ void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
 
   // Degree p >= 2: fields [cells..., Dirichlet Gauss points...] for the MLS reconstruction.
   const MlsFaceReconstruction* rec = in.mls;
-  std::array<std::vector<Real>, 3> field;
+  std::array<MlsField, 3> field;
   std::vector<Vec3> ub_gauss;
   if (rec != nullptr) {
     ub_gauss =
         boundary_gauss_velocity(mesh, rec->quadrature(), st.boundary, in.bcs, in.boundary_time);
     for (int i = 0; i < dim; ++i) {
-      field[i].assign(st.u[i].begin(), st.u[i].end());
-      field[i].resize(static_cast<std::size_t>(rec->n_columns()));
-      for (Index e = 0; e < rec->n_extra(); ++e)
-        field[i][nc + e] = ub_gauss[rec->extra_gauss(e)][i];
+      auto& v = field[i].values;
+      v.assign(st.u[i].begin(), st.u[i].end());
+      v.resize(static_cast<std::size_t>(rec->n_columns()));
+      for (Index e = 0; e < rec->n_extra(); ++e) v[nc + e] = ub_gauss[rec->extra_gauss(e)][i];
+      rec->prepare(field[i]);
     }
   }
 

@@ -109,13 +109,16 @@ Real cell_average_3d(const mesh::Mesh& m, Index c, const Poly& f) {
   return sum / vol;
 }
 
-std::vector<Real> field_of(const mesh::Mesh& m, const MlsFaceReconstruction& rec, const Poly& f) {
-  std::vector<Real> v(static_cast<std::size_t>(rec.n_columns()));
+MlsField field_of(const mesh::Mesh& m, const MlsFaceReconstruction& rec, const Poly& f) {
+  MlsField field;
+  std::vector<Real>& v = field.values;
+  v.resize(static_cast<std::size_t>(rec.n_columns()));
   for (Index c = 0; c < m.n_cells(); ++c) {
     v[c] = m.dim() == 2 ? testing::cell_average(m, c, f) : cell_average_3d(m, c, f);
   }
   for (Index e = 0; e < rec.n_extra(); ++e) v[m.n_cells() + e] = f(rec.extra_point(e));
-  return v;
+  rec.prepare(field);
+  return field;
 }
 
 // Largest error of left/right values and gradients over all Gauss points, relative to
@@ -124,7 +127,7 @@ struct MaxErr {
   Real value = 0.0, grad = 0.0;
 };
 MaxErr reconstruction_error(const mesh::Mesh& m, const MlsFaceReconstruction& rec, const Poly& f) {
-  const std::vector<Real> v = field_of(m, rec, f);
+  const MlsField v = field_of(m, rec, f);
   const auto& qd = rec.quadrature();
   MaxErr e;
   for (Index fc = 0; fc < m.n_faces(); ++fc) {
@@ -237,11 +240,19 @@ TEST(MlsFaceReconstruction, ValuesOnlyKeepsTheSideValues) {
       EXPECT_GT(full.gauss_stats().n_points, 0);
       EXPECT_EQ(values.gauss_stats().n_points, 0);
       ASSERT_EQ(values.n_columns(), full.n_columns());
-      std::vector<Real> field(static_cast<std::size_t>(full.n_columns()));
-      for (std::size_t k = 0; k < field.size(); ++k) field[k] = std::sin(1.0 + 0.7 * k);
+      MlsField field, field_full;
+      field.values.resize(static_cast<std::size_t>(full.n_columns()));
+      for (std::size_t k = 0; k < field.values.size(); ++k) {
+        field.values[k] = std::sin(1.0 + 0.7 * static_cast<Real>(k));
+      }
+      field_full.values = field.values;
+      values.prepare(field);
+      full.prepare(field_full);
       for (Index q = 0; q < full.n_gauss(); ++q) {
-        ASSERT_EQ(values.value_left(q, field), full.value_left(q, field)) << name << " q " << q;
-        ASSERT_EQ(values.value_right(q, field), full.value_right(q, field)) << name << " q " << q;
+        ASSERT_EQ(values.value_left(q, field), full.value_left(q, field_full))
+            << name << " q " << q;
+        ASSERT_EQ(values.value_right(q, field), full.value_right(q, field_full))
+            << name << " q " << q;
       }
     }
   }
@@ -255,6 +266,11 @@ TEST(MlsFaceReconstruction, RejectsBadInput) {
   EXPECT_THROW(MlsFaceReconstruction(m, opt, mask), InputError);
   opt.degree = 2;
   EXPECT_THROW(MlsFaceReconstruction(m, opt, std::vector<unsigned char>(3, 0)), InputError);
+  // A field of the wrong size cannot be prepared.
+  const MlsFaceReconstruction rec(m, opt, mask);
+  MlsField short_field;
+  short_field.values.assign(static_cast<std::size_t>(rec.n_columns()) - 1, 0.0);
+  EXPECT_THROW(rec.prepare(short_field), InputError);
   opt.degree = 3;
   opt.gradient_degree = 5;
   EXPECT_THROW(MlsFaceReconstruction(m, opt, mask), InputError);
@@ -283,7 +299,7 @@ TEST(MlsFaceReconstruction, QuarticGaussPointGradients) {
       EXPECT_TRUE(rec.gauss_stats().all_at_requested_degree()) << describe(rec.gauss_stats());
       for (int deg = 0; deg <= 5; ++deg) {
         const Poly f{deg};
-        const std::vector<Real> v = field_of(m, rec, f);
+        const MlsField v = field_of(m, rec, f);
         Real err = 0.0;
         for (Index q = 0; q < rec.n_gauss(); ++q) {
           const Vec3& x = rec.quadrature().points[q];

@@ -136,11 +136,15 @@ TEST(CavityWallGradient, JumpTermCouplesTheWallCell) {
     mo.degree = 2;
     mo.gradient_damping = eta;
     const MlsFaceReconstruction rec(m, mo, all_dirichlet);
-    std::vector<Real> field(static_cast<std::size_t>(rec.n_columns()));
+    MlsField field;
+    field.values.resize(static_cast<std::size_t>(rec.n_columns()));
     for (Index c = 0; c < m.n_cells(); ++c) {
-      field[c] = f(m.cell_centroid(c)) + (1.0 + 2.0) * h * h / 12.0;  // <x^2> + 2 <y^2>
+      field.values[c] = f(m.cell_centroid(c)) + (1.0 + 2.0) * h * h / 12.0;  // <x^2> + 2 <y^2>
     }
-    for (Index e = 0; e < rec.n_extra(); ++e) field[m.n_cells() + e] = f(rec.extra_point(e));
+    for (Index e = 0; e < rec.n_extra(); ++e) {
+      field.values[m.n_cells() + e] = f(rec.extra_point(e));
+    }
+    rec.prepare(field);
     const auto& qd = rec.quadrature();
     double exact_err = 0.0, min_wall_weight = 1e30;
     for (Index fc = 0; fc < m.n_faces(); ++fc) {
@@ -148,8 +152,10 @@ TEST(CavityWallGradient, JumpTermCouplesTheWallCell) {
         exact_err = std::max(exact_err, (rec.gradient(q, field) - grad_f(qd.points[q])).norm());
       }
       if (fc < m.n_internal_faces() || m.face_centroid(fc).y() < 1.0 - 1e-12) continue;
-      std::vector<Real> unit(static_cast<std::size_t>(rec.n_columns()), 0.0);
-      unit[m.owner(fc)] = 1.0;
+      MlsField unit;
+      unit.values.assign(static_cast<std::size_t>(rec.n_columns()), 0.0);
+      unit.values[m.owner(fc)] = 1.0;
+      rec.prepare(unit);
       for (Index q = qd.offset[fc]; q < qd.offset[fc + 1]; ++q) {
         min_wall_weight = std::min(min_wall_weight, -rec.gradient(q, unit).y() * 0.5 * h);
       }
@@ -191,16 +197,18 @@ ViscousErrors viscous_errors(Index n, const MlsReconstructionOptions& mo) {
                         0.1739274225687269};
   const double h = 1.0 / n;
   const MlsFaceReconstruction rec(m, mo, all_dirichlet);
-  std::vector<Real> field(static_cast<std::size_t>(rec.n_columns()));
+  MlsField field;
+  field.values.resize(static_cast<std::size_t>(rec.n_columns()));
   for (Index c = 0; c < m.n_cells(); ++c) {
     const Vec3& xc = m.cell_centroid(c);
     double s = 0.0;
     for (int i = 0; i < 4; ++i) {
       for (int j = 0; j < 4; ++j) s += gw[i] * gw[j] * f(xc + Vec3(gx[i] * h, gx[j] * h, 0.0));
     }
-    field[c] = s;
+    field.values[c] = s;
   }
-  for (Index e = 0; e < rec.n_extra(); ++e) field[m.n_cells() + e] = f(rec.extra_point(e));
+  for (Index e = 0; e < rec.n_extra(); ++e) field.values[m.n_cells() + e] = f(rec.extra_point(e));
+  rec.prepare(field);
   auto inside = [](const Vec3& x) {
     return x.x() > 0.2 && x.x() < 0.8 && x.y() > 0.2 && x.y() < 0.8;
   };
