@@ -99,7 +99,8 @@ BENCHMARK(BM_Box3D)
     ->Iterations(5)
     ->Unit(benchmark::kMillisecond);
 // 64^3 = 262 144 cells: 3 warm-up and 3 measured outer iterations (seconds each), p = 1 only:
-// the MLS operators (p >= 2) need ~3.6 GB at 32^3 and grow linearly, ~28 GB at 64^3.
+// the MLS operators (p >= 2) grow linearly with the cells: 2.8 GB (p = 2) and 3.6 GB (p = 3)
+// at 32^3 since issue #6 (docs/performance/fluid.md), so ~23-28 GB at 64^3.
 BENCHMARK(BM_Box3D)->Args({64, 1})->Iterations(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
