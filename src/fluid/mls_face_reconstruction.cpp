@@ -37,6 +37,9 @@ void add_monomials(int dim, int m, const Vec3& r, Real w, Real* out) {
   for (int c = 0; c < m; ++c) out[c] += w * monomial(dim, c, r);
 }
 
+// Gauss points per batch of the Gauss-point gradient operator.
+constexpr Index kGaussChunk = 8192;
+
 }  // namespace
 
 std::vector<Real> cell_central_moments(const mesh::Mesh& mesh, int degree) {
@@ -154,10 +157,10 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
 
   // Node moments: cells by quadrature, extra points are point values (1, 0, ...).
   const int m = mls::basis_size(dim_, p);
-  moments_ = cell_central_moments(mesh, p);
+  const std::vector<Real> moments = cell_central_moments(mesh, p);
   std::vector<Real> node_moments;
   if (options.averaged_basis) {
-    node_moments = moments_;
+    node_moments = moments;
     node_moments.resize(static_cast<std::size_t>(builder.n_total()) * m, 0.0);
     for (Index e = 0; e < n_extra(); ++e) {
       node_moments[static_cast<std::size_t>(n_cells_ + e) * m] = 1.0;
@@ -174,7 +177,12 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
   const mls::Stencils cell_st = builder.build(centroids, so, near);
   std::vector<Index> self(static_cast<std::size_t>(n_cells_));
   std::iota(self.begin(), self.end(), 0);
-  cell_op_ = mls::build_operator(builder, cell_st, centroids, centroids, self, oo, node_moments);
+  {
+    const mls::MlsOperator cell_op =
+        mls::build_operator(builder, cell_st, centroids, centroids, self, oo, node_moments);
+    cell_stats_ = cell_op.stats();
+    build_side(mesh, cell_op, moments, p, low_);
+  }
 
   // Gradients at Gauss points: stencil and kernel centred at x_G, degree pg.
   const Index ng = n_gauss();
@@ -195,12 +203,36 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
       }
     }
   }
-  const mls::Stencils gauss_st = builder.build(quad_.points, so, gnear);
-  std::vector<Index> gself(static_cast<std::size_t>(ng));
-  std::iota(gself.begin(), gself.end(), 0);
-  oo.shape.max_derivative = 1;
-  gauss_op_ =
-      mls::build_operator(builder, gauss_st, quad_.points, quad_.points, gself, oo, node_moments);
+  if (!options.values_only) {
+    const mls::Stencils gauss_st = builder.build(quad_.points, so, gnear);
+    std::vector<Index> gself(static_cast<std::size_t>(ng));
+    std::iota(gself.begin(), gself.end(), 0);
+    oo.shape.max_derivative = 1;
+    // Built kGaussChunk rows at a time (rows are independent, so the result is the same) and
+    // kept as the gradient components (1..dim) only, the value (component 0) being unused:
+    // the full operator would briefly hold 4/3 of the kept rows on top of them.
+    grad_column_.reserve(gauss_st.nodes.size());
+    grad_coeff_.reserve(gauss_st.nodes.size() * static_cast<std::size_t>(dim_));
+    const std::span<const Vec3> points(quad_.points);
+    const std::span<const Index> owners(gself);
+    for (Index q0 = 0; q0 < ng; q0 += kGaussChunk) {
+      const auto nq = static_cast<std::size_t>(std::min(kGaussChunk, ng - q0));
+      const mls::MlsOperator op =
+          mls::build_operator(builder, gauss_st, points, points.subspan(q0, nq),
+                              owners.subspan(q0, nq), oo, node_moments);
+      gauss_stats_.merge(op.stats());
+      const auto off = op.offsets();
+      for (std::size_t r = 0; r < nq; ++r) {
+        for (Index nz = off[r]; nz < off[r + 1]; ++nz) {
+          grad_column_.push_back(op.column(nz));
+          for (int k = 0; k < dim_; ++k) grad_coeff_.push_back(op.coefficient(nz, 1 + k));
+        }
+        grad_offset_.push_back(static_cast<Index>(grad_column_.size()));
+      }
+    }
+    grad_column_.shrink_to_fit();
+    grad_coeff_.shrink_to_fit();
+  }
 
   // Jump term of gradient(): eta n / ((x_N - x_P) . n), or / ((x_f - x_P) . n) on Dirichlet faces.
   if (!(options.gradient_damping >= 0.0)) {
@@ -210,7 +242,8 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
   damping_.assign(static_cast<std::size_t>(ng), Vec3::Zero());
   boundary_column_.assign(static_cast<std::size_t>(ng), kInvalidIndex);
   for (Index e = 0; e < n_extra(); ++e) boundary_column_[extra_gauss_[e]] = n_cells_ + e;
-  for (Index f = 0; f < mesh.n_faces() && options.gradient_damping > 0.0; ++f) {
+  const bool damped = options.gradient_damping > 0.0 && !options.values_only;
+  for (Index f = 0; f < mesh.n_faces() && damped; ++f) {
     if (f >= ni && dirichlet[static_cast<std::size_t>(f - ni)] == 0) continue;
     if (f < ni && options.damping_walls_only) continue;
     const Vec3 nrm = mesh.face_area_vector(f).normalized();
@@ -226,100 +259,99 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
     }
   }
 
-  // Side rows.
-  std::vector<Real> dense(static_cast<std::size_t>(n_columns()), 0.0);
-  std::vector<std::uint8_t> marked(dense.size(), 0);
-  std::vector<Index> touched;
-  for (Index f = 0; f < mesh.n_faces(); ++f) {
-    for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
-      append_side_row(mesh, cell_op_, moments_, p, mesh.owner(f), quad_.points[q], left_, dense,
-                      marked, touched);
-      if (f < ni) {
-        append_side_row(mesh, cell_op_, moments_, p, mesh.neighbour(f), quad_.points[q], right_,
-                        dense, marked, touched);
-      } else {
-        right_.offset.push_back(static_cast<Index>(right_.column.size()));
-      }
-    }
-  }
   // Side values of degree pg need derivatives up to pg <= 3 (mls/shape_functions.hpp); with
   // pg = 4 the jump term keeps the degree-p side values.
-  if (pg != p && pg <= 3 && options.gradient_damping > 0.0) {
+  if (pg != p && pg <= 3 && damped) {
     jump_high_ = true;
     so.degree = pg;
     oo.shape.degree = pg;
     oo.shape.max_derivative = pg;
-    moments_high_ = cell_central_moments(mesh, pg);
     const mls::Stencils high_st = builder.build(centroids, so, near);
-    cell_op_high_ =
+    const mls::MlsOperator cell_op_high =
         mls::build_operator(builder, high_st, centroids, centroids, self, oo, node_moments);
-    for (Index f = 0; f < mesh.n_faces(); ++f) {
-      for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
-        append_side_row(mesh, cell_op_high_, moments_high_, pg, mesh.owner(f), quad_.points[q],
-                        jump_left_, dense, marked, touched);
-        if (f < ni) {
-          append_side_row(mesh, cell_op_high_, moments_high_, pg, mesh.neighbour(f),
-                          quad_.points[q], jump_right_, dense, marked, touched);
-        } else {
-          jump_right_.offset.push_back(static_cast<Index>(jump_right_.column.size()));
+    build_side(mesh, cell_op_high, cell_central_moments(mesh, pg), pg, high_);
+  }
+}
+
+void MlsFaceReconstruction::build_side(const mesh::Mesh& mesh, const mls::MlsOperator& op,
+                                       const std::vector<Real>& moments, int degree,
+                                       Side& sd) const {
+  const int m = mls::basis_size(dim_, degree);
+  const int nd = m - 1;
+  sd.n_deriv = nd;
+  const auto off = op.offsets();
+  sd.offset.assign(off.begin(), off.end());
+  sd.column.resize(static_cast<std::size_t>(op.n_nonzeros()));
+  sd.coeff.resize(sd.column.size() * static_cast<std::size_t>(nd));
+  for (Index nz = 0; nz < op.n_nonzeros(); ++nz) {
+    sd.column[nz] = op.column(nz);
+    for (int c = 1; c < m; ++c) {
+      sd.coeff[static_cast<std::size_t>(nz) * nd + c - 1] = op.coefficient(nz, c);
+    }
+  }
+  // Taylor factors [(x_G - x_C)^a - <(x - x_C)^a>_C] / a! of both sides of every Gauss point.
+  const Index ni = mesh.n_internal_faces();
+  const auto slots = static_cast<std::size_t>(2 * n_gauss());
+  sd.cell.assign(slots, kInvalidIndex);
+  sd.taylor.assign(slots * nd, 0.0);
+  for (Index f = 0; f < mesh.n_faces(); ++f) {
+    for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
+      for (int side = 0; side < (f < ni ? 2 : 1); ++side) {
+        const Index cell = side == 0 ? mesh.owner(f) : mesh.neighbour(f);
+        const Index slot = 2 * q + side;
+        sd.cell[slot] = cell;
+        const Vec3 r = quad_.points[q] - mesh.cell_centroid(cell);
+        const Real* mu = moments.data() + static_cast<std::size_t>(cell) * m;
+        Real* t = sd.taylor.data() + static_cast<std::size_t>(slot) * nd;
+        for (int c = 1; c < m; ++c) {
+          t[c - 1] = (monomial(dim_, c, r) - mu[c]) / factorial_of(dim_, c);
         }
       }
     }
   }
 }
 
-void MlsFaceReconstruction::append_side_row(const mesh::Mesh& mesh, const mls::MlsOperator& op,
-                                            const std::vector<Real>& moments, int degree,
-                                            Index cell, const Vec3& x, Rows& rows,
-                                            std::vector<Real>& dense,
-                                            std::vector<std::uint8_t>& marked,
-                                            std::vector<Index>& touched) const {
-  const int m = mls::basis_size(dim_, degree);
-  const Vec3 r = x - mesh.cell_centroid(cell);
-  const Real* mu = moments.data() + static_cast<std::size_t>(cell) * m;
-  std::array<Real, mls::kMaxBasisSize> taylor{};
-  for (int c = 1; c < m; ++c) taylor[c] = (monomial(dim_, c, r) - mu[c]) / factorial_of(dim_, c);
-  touched.clear();
-  auto add = [&](Index col, Real v) {  // marked[]: a linear, not quadratic, duplicate check
-    if (!marked[col]) {
-      marked[col] = 1;
-      touched.push_back(col);
+void MlsFaceReconstruction::derivatives_of(const Side& sd, std::span<const Real> values,
+                                           std::vector<Real>& out) const {
+  const int nd = sd.n_deriv;
+  out.assign(static_cast<std::size_t>(n_cells_) * nd, 0.0);
+  for (Index c = 0; c < n_cells_; ++c) {
+    Real* d = out.data() + static_cast<std::size_t>(c) * nd;
+    for (Index nz = sd.offset[c]; nz < sd.offset[c + 1]; ++nz) {
+      const Real v = values[sd.column[nz]];
+      const Real* a = sd.coeff.data() + static_cast<std::size_t>(nz) * nd;
+      for (int k = 0; k < nd; ++k) d[k] += a[k] * v;
     }
-    dense[col] += v;
-  };
-  add(cell, 1.0);
-  const auto off = op.offsets();
-  for (Index nz = off[cell]; nz < off[cell + 1]; ++nz) {
-    Real v = 0.0;
-    for (int c = 1; c < m; ++c) v += op.coefficient(nz, c) * taylor[c];
-    add(op.column(nz), v);
   }
-  std::sort(touched.begin(), touched.end());
-  for (const Index col : touched) {
-    rows.column.push_back(col);
-    rows.coeff.push_back(dense[col]);
-    dense[col] = 0.0;
-    marked[col] = 0;
-  }
-  rows.offset.push_back(static_cast<Index>(rows.column.size()));
 }
 
-Vec3 MlsFaceReconstruction::gradient(Index q, std::span<const Real> field) const {
-  Vec3 g = mls_gradient(q, field);
+void MlsFaceReconstruction::prepare(MlsField& field) const {
+  if (static_cast<Index>(field.values.size()) != n_columns()) {
+    throw InputError("fluid MLS reconstruction: field has " + std::to_string(field.values.size()) +
+                     " values for " + std::to_string(n_columns()) + " columns");
+  }
+  derivatives_of(low_, field.values, field.derivatives);
+  if (jump_high_) {
+    derivatives_of(high_, field.values, field.high_derivatives);
+  } else {
+    field.high_derivatives.clear();
+  }
+}
+
+Vec3 MlsFaceReconstruction::gradient(Index q, const MlsField& field) const {
+  Vec3 g = mls_gradient(q, field.values);
   if (damping_[q].isZero()) return g;
   const Index b = boundary_column_[q];
-  const Rows& lr = jump_high_ ? jump_left_ : left_;
-  const Rows& rr = jump_high_ ? jump_right_ : right_;
-  const Real right = b != kInvalidIndex ? field[b] : dot(rr, q, field);
-  return g + (right - dot(lr, q, field)) * damping_[q];
+  const Real right = b != kInvalidIndex ? field.values[b] : high_value_right(q, field);
+  return g + (right - high_value_left(q, field)) * damping_[q];
 }
 
-Vec3 MlsFaceReconstruction::mls_gradient(Index q, std::span<const Real> field) const {
+Vec3 MlsFaceReconstruction::mls_gradient(Index q, std::span<const Real> values) const {
   Vec3 g = Vec3::Zero();
-  const auto off = gauss_op_.offsets();
-  for (Index nz = off[q]; nz < off[q + 1]; ++nz) {
-    const Real v = field[gauss_op_.column(nz)];
-    for (int k = 0; k < dim_; ++k) g[k] += gauss_op_.coefficient(nz, 1 + k) * v;
+  for (Index nz = grad_offset_[q]; nz < grad_offset_[q + 1]; ++nz) {
+    const Real v = values[grad_column_[nz]];
+    const Real* c = grad_coeff_.data() + static_cast<std::size_t>(nz) * dim_;
+    for (int k = 0; k < dim_; ++k) g[k] += c[k] * v;
   }
   return g;
 }

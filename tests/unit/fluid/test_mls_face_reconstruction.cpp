@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "../mesh/mesh_test_helpers.hpp"
@@ -108,13 +109,16 @@ Real cell_average_3d(const mesh::Mesh& m, Index c, const Poly& f) {
   return sum / vol;
 }
 
-std::vector<Real> field_of(const mesh::Mesh& m, const MlsFaceReconstruction& rec, const Poly& f) {
-  std::vector<Real> v(static_cast<std::size_t>(rec.n_columns()));
+MlsField field_of(const mesh::Mesh& m, const MlsFaceReconstruction& rec, const Poly& f) {
+  MlsField field;
+  std::vector<Real>& v = field.values;
+  v.resize(static_cast<std::size_t>(rec.n_columns()));
   for (Index c = 0; c < m.n_cells(); ++c) {
     v[c] = m.dim() == 2 ? testing::cell_average(m, c, f) : cell_average_3d(m, c, f);
   }
   for (Index e = 0; e < rec.n_extra(); ++e) v[m.n_cells() + e] = f(rec.extra_point(e));
-  return v;
+  rec.prepare(field);
+  return field;
 }
 
 // Largest error of left/right values and gradients over all Gauss points, relative to
@@ -123,7 +127,7 @@ struct MaxErr {
   Real value = 0.0, grad = 0.0;
 };
 MaxErr reconstruction_error(const mesh::Mesh& m, const MlsFaceReconstruction& rec, const Poly& f) {
-  const std::vector<Real> v = field_of(m, rec, f);
+  const MlsField v = field_of(m, rec, f);
   const auto& qd = rec.quadrature();
   MaxErr e;
   for (Index fc = 0; fc < m.n_faces(); ++fc) {
@@ -214,6 +218,46 @@ TEST(MlsFaceReconstruction, CellMomentsOfAUnitSquareCell) {
   for (int k = 0; k < 10; ++k) EXPECT_NEAR(mu[k], expected[k], 1e-14) << k;
 }
 
+// values_only (the pressure's face-integral gradient) skips the Gauss-point gradients and the
+// jump rows but leaves the side values as they are, to the bit: hexes and quads with the
+// solver's p = 2 setting (cubic gradients and jump rows, fluid_solver.cpp) and p = 3.
+TEST(MlsFaceReconstruction, ValuesOnlyKeepsTheSideValues) {
+  for (const char* name : {"hexes", "jittered_quads"}) {
+    const mesh::Mesh m = make_mesh(name);
+    std::vector<unsigned char> mask(static_cast<std::size_t>(m.n_boundary_faces()), 0);
+    for (std::size_t k = 0; k < mask.size(); k += 2) mask[k] = 1;
+    for (const int p : {2, 3}) {
+      MlsReconstructionOptions opt;
+      opt.degree = p;
+      if (p == 2) {
+        opt.gradient_degree = 3;
+        opt.complete_ties = true;
+        opt.gradient_damping = 4.0 / 3.0;
+      }
+      const MlsFaceReconstruction full(m, opt, mask);
+      opt.values_only = true;
+      const MlsFaceReconstruction values(m, opt, mask);
+      EXPECT_GT(full.gauss_stats().n_points, 0);
+      EXPECT_EQ(values.gauss_stats().n_points, 0);
+      ASSERT_EQ(values.n_columns(), full.n_columns());
+      MlsField field, field_full;
+      field.values.resize(static_cast<std::size_t>(full.n_columns()));
+      for (std::size_t k = 0; k < field.values.size(); ++k) {
+        field.values[k] = std::sin(1.0 + 0.7 * static_cast<Real>(k));
+      }
+      field_full.values = field.values;
+      values.prepare(field);
+      full.prepare(field_full);
+      for (Index q = 0; q < full.n_gauss(); ++q) {
+        ASSERT_EQ(values.value_left(q, field), full.value_left(q, field_full))
+            << name << " q " << q;
+        ASSERT_EQ(values.value_right(q, field), full.value_right(q, field_full))
+            << name << " q " << q;
+      }
+    }
+  }
+}
+
 TEST(MlsFaceReconstruction, RejectsBadInput) {
   const mesh::Mesh m = mesh::make_channel_2d({1.0, 1.0, 4, 4, 1.0, false, std::nullopt});
   const std::vector<unsigned char> mask(static_cast<std::size_t>(m.n_boundary_faces()), 0);
@@ -222,6 +266,11 @@ TEST(MlsFaceReconstruction, RejectsBadInput) {
   EXPECT_THROW(MlsFaceReconstruction(m, opt, mask), InputError);
   opt.degree = 2;
   EXPECT_THROW(MlsFaceReconstruction(m, opt, std::vector<unsigned char>(3, 0)), InputError);
+  // A field of the wrong size cannot be prepared.
+  const MlsFaceReconstruction rec(m, opt, mask);
+  MlsField short_field;
+  short_field.values.assign(static_cast<std::size_t>(rec.n_columns()) - 1, 0.0);
+  EXPECT_THROW(rec.prepare(short_field), InputError);
   opt.degree = 3;
   opt.gradient_degree = 5;
   EXPECT_THROW(MlsFaceReconstruction(m, opt, mask), InputError);
@@ -250,7 +299,7 @@ TEST(MlsFaceReconstruction, QuarticGaussPointGradients) {
       EXPECT_TRUE(rec.gauss_stats().all_at_requested_degree()) << describe(rec.gauss_stats());
       for (int deg = 0; deg <= 5; ++deg) {
         const Poly f{deg};
-        const std::vector<Real> v = field_of(m, rec, f);
+        const MlsField v = field_of(m, rec, f);
         Real err = 0.0;
         for (Index q = 0; q < rec.n_gauss(); ++q) {
           const Vec3& x = rec.quadrature().points[q];
@@ -319,6 +368,10 @@ TEST(MlsFaceIntegralGradient, ExactCellAverageOfTheGradient) {
   EXPECT_GT(worst, 1e-6);
 }
 
+TEST(MlsFluxCorrection, RejectsANullReconstruction) {
+  EXPECT_THROW(MlsFluxCorrection(std::shared_ptr<const MlsFaceReconstruction>()), InputError);
+}
+
 TEST(MlsFluxCorrection, LinearFluxesBecomeExactFaceIntegrals) {
   const mesh::Mesh m = mesh::make_channel_2d({1.0, 1.0, 9, 8, 1.3, false, std::nullopt});
   const FvGeometry geom = build_fv_geometry(m);
@@ -349,7 +402,14 @@ TEST(MlsFluxCorrection, LinearFluxesBecomeExactFaceIntegrals) {
     MlsReconstructionOptions opt;
     opt.degree = p;
     const MlsFluxCorrection corr(m, opt);
+    // On a shared reconstruction of the same options and mask (FluidSolver's set-up) the
+    // correction is the same, to the bit.
+    const MlsFluxCorrection shared(std::make_shared<const MlsFaceReconstruction>(
+        m, opt, std::vector<unsigned char>(static_cast<std::size_t>(m.n_boundary_faces()), 0)));
+    std::vector<Real> flux_shared = flux;
     corr.apply(m, geom, rho, h, bd, &bcs, 0.0, flux);
+    shared.apply(m, geom, rho, h, bd, &bcs, 0.0, flux_shared);
+    EXPECT_EQ(flux_shared, flux) << "p " << p;
     // Exact face integral by 3-point Gauss-Legendre along the edge (degree 5).
     const Real gl[3][2] = {{0.5 - 0.5 * std::sqrt(0.6), 5.0 / 18},
                            {0.5, 8.0 / 18},
