@@ -11,6 +11,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <string>
+
+#include <unistd.h>
 
 #include "coupling/filter_case.hpp"
 
@@ -43,9 +46,11 @@ TEST(ShortFilterPaperMode, StepsConvergeAndNoCellOutrunsTheContinuityBound) {
     const CoupledStepReport& r = m.step;
     if (std::max({r.residual_u, r.residual_v, r.residual_continuity}) > stall_limit) ++unconverged;
   };
-  const auto dir = std::filesystem::temp_directory_path() / "frazil_filter2d_paper_short";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("frazil_filter2d_paper_short_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   const FilterCaseResult result = run_filter_case(p, dir, cb);
+  std::filesystem::remove_all(dir);
   const Real bound = p.inlet_velocity * p.height / (p.height / p.ny);
   std::printf(
       "paper mode, short case: dp %.4g Pa at %.3f s, %d captured; max cell speed %.3g m/s "

@@ -10,6 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+
+#include <unistd.h>
 
 #include "coupling/filter_case.hpp"
 
@@ -45,7 +48,10 @@ struct Sample {
 class ShortFilter : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = std::filesystem::temp_directory_path() / "frazil_filter2d_short";
+    // One folder per process: ctest runs each test of this suite in its own process, in
+    // parallel, and each one runs the case here (a shared folder was removed under another).
+    dir_ = std::filesystem::temp_directory_path() /
+           ("frazil_filter2d_short_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir_);
     FilterCallbacks cb;
     cb.on_step = [](const FilterMonitors& m) {
@@ -53,6 +59,7 @@ class ShortFilter : public ::testing::Test {
     };
     result_ = run_filter_case(short_case(400), dir_ / "a", cb);
   }
+  static void TearDownTestSuite() { std::filesystem::remove_all(dir_); }
   static inline std::filesystem::path dir_;
   static inline FilterCaseResult result_;
   static inline std::vector<Sample> samples_;
