@@ -17,5 +17,6 @@ add_library(frazil_fluid
   rhie_chow.cpp
   simple_solver.cpp
   sink_consistent_gradient.cpp
+  tet_face_mean.cpp
 )
 target_link_libraries(frazil_fluid PUBLIC frazil_core frazil_mesh frazil_linalg frazil_mls PRIVATE frazil_options)
