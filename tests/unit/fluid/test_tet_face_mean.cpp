@@ -6,7 +6,8 @@
 // edge-midpoint triangle rule, exact for quadratics; cell averages from the 4-point degree-2
 // tetrahedron rule, independent of the code's moments); the corrected centroid rule conserves
 // mass on the Kuhn tets where the plain one is off by +-1/18 (test_manufactured_3d.cpp,
-// FaceCentroidFluxRuleOnTetsIsNotConservative). Nothing is set up on hexes or in 2D.
+// FaceCentroidFluxRuleOnTetsIsNotConservative); the viscous correction turns the two-point
+// gradient flux of the cell averages into grad u(x_f) . S_f. Nothing is set up on hexes or in 2D.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -114,6 +115,37 @@ TEST(TetFaceMean, CorrectedInterpolationGivesFaceMeanOffset) {
     worst_plain = std::max(worst_plain, std::abs(plain - mean));
   }
   EXPECT_GT(worst_plain, 1e-3);  // the correction is not trivially zero
+}
+
+// The viscous counterpart: with grad_ls = 0 the order-1 face gradient flux is coeff (u_N - u_P)
+// (momentum_predictor.cpp) and the correction must make it grad u(x_f) . S_f; the transpose part
+// (grad_ls^T S = 0 here) must become S_1 grad u_1(x_f) in every component for the field in
+// component 1.
+TEST(TetFaceMean, ViscousCorrectionGivesCentroidGradientFlux) {
+  const KuhnBox s = kuhn_box(3);
+  const mesh::Mesh& m = s.mesh;
+  const LeastSquaresGradient ls(m, std::vector<unsigned char>(m.n_boundary_faces(), 1));
+  const TetFaceMean fm(m, s.geom, ls);
+  std::vector<Mat3> hess(static_cast<std::size_t>(m.n_cells()));
+  std::vector<Vec3> grad(static_cast<std::size_t>(m.n_cells()));
+  fm.fit(s.cells, s.bnd, grad, hess);
+  const std::vector<Vec3> zero(static_cast<std::size_t>(m.n_cells()), Vec3::Zero());
+  for (const bool transpose : {false, true}) {
+    std::vector<Vec3> dv(static_cast<std::size_t>(m.n_internal_faces()), Vec3::Zero());
+    fm.add_viscous_terms(1, zero, grad, hess, transpose, dv);
+    Real worst_plain = 0.0;
+    for (Index f = 0; f < m.n_internal_faces(); ++f) {
+      const Vec3& S = m.face_area_vector(f);
+      const Vec3 gf = kG + kH * m.face_centroid(f);  // grad u(x_f)
+      const Real plain = s.geom.coeff[f] * (s.cells[m.neighbour(f)] - s.cells[m.owner(f)]);
+      const Vec3 tr = transpose ? Vec3(S[1] * gf) : Vec3::Zero();
+      EXPECT_NEAR(plain + dv[f][1], gf.dot(S) + tr[1], 1e-12) << f;
+      EXPECT_NEAR(dv[f][0], tr[0], 1e-12) << f;
+      EXPECT_NEAR(dv[f][2], tr[2], 1e-12) << f;
+      worst_plain = std::max(worst_plain, std::abs(plain - gf.dot(S)));
+    }
+    EXPECT_GT(worst_plain, 1e-3);  // the two-point flux alone is not the centroid flux
+  }
 }
 
 TEST(TetFaceMean, FaceMomentMakesCentroidRuleConservativeOnKuhnTets) {
