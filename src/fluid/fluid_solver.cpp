@@ -9,6 +9,7 @@
 #include "fluid/mls_gradient.hpp"
 #include "fluid/pressure_corrector.hpp"
 #include "fluid/sink_consistent_gradient.hpp"
+#include "fluid/tet_face_mean.hpp"
 
 namespace frazil::fluid {
 
@@ -58,7 +59,15 @@ void FluidSolver::ensure_operators() {
   for (std::size_t k = 0; k < u_mask.size(); ++k) {
     u_mask[k] = b.velocity_kind[k] != FaceVelocityBc::zero_gradient ? 1 : 0;
   }
-  grad_u_op_ = std::make_unique<LeastSquaresGradient>(*mesh_, u_mask);
+  auto grad_u_ls = std::make_unique<LeastSquaresGradient>(*mesh_, u_mask);
+  face_mean_.reset();
+  state_.face_mean_u.clear();
+  state_.face_visc_u.clear();
+  if (params_.order == 1 && mesh_->dim() == 3) {  // order-1 tetrahedra (tet_face_mean.hpp)
+    face_mean_ = std::make_unique<TetFaceMean>(*mesh_, geom_, *grad_u_ls);
+    if (face_mean_->empty()) face_mean_.reset();
+  }
+  grad_u_op_ = std::move(grad_u_ls);
   auto grad_p_ls = std::make_unique<LeastSquaresGradient>(*mesh_, p_mask);
   if (porous_jump_) porous_jump_->bind_gradient(*grad_p_ls);
   grad_p_ls_ = grad_p_ls.get();
@@ -227,6 +236,16 @@ void FluidSolver::update_velocity_gradients() {
   const Index ni = m.n_internal_faces();
   const auto& b = state_.boundary;
   std::vector<Real> bv(static_cast<std::size_t>(m.n_boundary_faces()));
+  // Not with a porous sink (u has kinks at its interfaces; the Hermite term is off there too,
+  // momentum_predictor.cpp).
+  auto zero = [](const ScalarField& v) {
+    return std::all_of(v.begin(), v.end(), [](Real x) { return x == 0.0; });
+  };
+  const bool sink_free = zero(state_.inv_permeability) && zero(state_.forchheimer);
+  if (!face_mean_ || !sink_free) {
+    state_.face_mean_u.clear();
+    state_.face_visc_u.clear();
+  }
   for (int i = 0; i < m.dim(); ++i) {
     for (Index f = ni; f < m.n_faces(); ++f) {
       const auto fb = static_cast<std::size_t>(f - ni);
@@ -239,6 +258,19 @@ void FluidSolver::update_velocity_gradients() {
       }
     }
     grad_u_op_->apply(state_.u[i], bv, state_.grad_u[i]);
+    if (face_mean_ && sink_free) {
+      if (i == 0) {
+        state_.face_mean_u.assign(static_cast<std::size_t>(ni), Vec3::Zero());
+        state_.face_visc_u.assign(static_cast<std::size_t>(ni), Vec3::Zero());
+      }
+      face_mean_grad_.resize(static_cast<std::size_t>(m.n_cells()));
+      face_mean_hess_.resize(static_cast<std::size_t>(m.n_cells()));
+      face_mean_->fit(state_.u[i], bv, face_mean_grad_, face_mean_hess_);
+      face_mean_->add_face_terms(i, state_.grad_u[i], face_mean_grad_, face_mean_hess_,
+                                 state_.face_mean_u);
+      face_mean_->add_viscous_terms(i, state_.grad_u[i], face_mean_grad_, face_mean_hess_,
+                                    params_.viscous_transpose, state_.face_visc_u);
+    }
   }
 }
 

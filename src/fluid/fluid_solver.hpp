@@ -33,6 +33,7 @@
 #include "fluid/porous_jump.hpp"
 #include "fluid/rhie_chow.hpp"
 #include "fluid/step_report.hpp"
+#include "fluid/tet_face_mean.hpp"
 #include "linalg/linear_solver.hpp"
 #include "mesh/mesh.hpp"
 
@@ -119,6 +120,9 @@ class FluidSolver {
   bool sink_scaled_ = false;                      // its jump factors are set
   std::unique_ptr<MlsFaceReconstruction> mls_u_;  // order >= 2 (momentum_predictor.hpp)
   std::unique_ptr<MlsFluxCorrection> mls_flux_;   // order >= 2 (mls_flux_correction.hpp)
+  std::unique_ptr<TetFaceMean> face_mean_;        // order 1 on tetrahedra (tet_face_mean.hpp)
+  std::vector<Mat3> face_mean_hess_;              // its per-cell Hessian and gradient (work)
+  std::vector<Vec3> face_mean_grad_;
   bool operators_dirty_ = true;
   std::unique_ptr<linalg::LinearSolver> momentum_solver_, pressure_solver_;
   MomentumSystem momentum_;

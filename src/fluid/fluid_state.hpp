@@ -20,7 +20,11 @@ struct FluidState {
   std::vector<Real> flux, flux_prev_iter, flux_old, flux_old2;
   std::array<GradientField, 3> grad_u;  // grad of each velocity component
   GradientField grad_p;
-  BoundaryFaceData boundary;  // boundary values at the current time level
+  // Order 1 on tetrahedra: face-mean velocity correction per internal face (tet_face_mean.hpp;
+  // empty on every other mesh and order).
+  std::vector<Vec3> face_mean_u;
+  std::vector<Vec3> face_visc_u;  // its viscous counterpart (face gradient flux per component)
+  BoundaryFaceData boundary;      // boundary values at the current time level
 
   // Coupling inputs (method.md §2.1, §4.4-4.6).
   ScalarField viscosity;         // mu per cell [Pa s]

@@ -127,6 +127,8 @@ void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
       const Real u_ho = (1.0 - gamma) * up + gamma * 0.5 * (uL + uR);
       const Real u_ud = F >= 0.0 ? uP : uN;
       Real flux_corr = -F * (u_ho - u_ud) + mu_f * gbar[i].dot(g.t_vec[f]);
+      // Order-1 tetrahedra: face gradient flux exact for quadratics (tet_face_mean.hpp).
+      if (!st.face_visc_u.empty()) flux_corr += mu_f * st.face_visc_u[f][i];
       if (prm.viscous_transpose) {
         Real tr = 0.0;
         for (int j = 0; j < dim; ++j) tr += gbar[j][i] * s[j];

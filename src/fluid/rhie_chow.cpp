@@ -91,6 +91,7 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
     // stays -rho (V_f/a0_f)[...] + rho u_corr . S, free of alpha and dt.
     const Vec3& skew = g.skew[f];
     const bool skewed = skew.x() != 0.0 || skew.y() != 0.0 || skew.z() != 0.0;
+    const bool face_mean = sys.hermite_face_velocity && !st.face_mean_u.empty();
     if (skewed || sys.hermite_face_velocity) {
       const Vec3 d = mesh.cell_centroid(N) - mesh.cell_centroid(P);
       const Real hw = -0.5 * w * (1.0 - w);
@@ -101,6 +102,7 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
         if (skewed) du[i] += (w * gp_u + (1.0 - w) * gn_u).dot(skew);
         if (sys.hermite_face_velocity) du[i] += hw * (gn_u - gp_u).dot(d);
       }
+      if (face_mean) du += st.face_mean_u[f];  // tets: tet_face_mean.hpp (zero elsewhere)
       const Real kappa = (sys.alpha * a_f - sys.time.beta0 * tc_f) / a_f;
       out.flux[f] += rho * kappa * du.dot(s);
     }

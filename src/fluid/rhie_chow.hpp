@@ -44,7 +44,10 @@
 // an O(h^3) face error. That is a gain at order 1 (O(h^2) linear error) but caps the MLS degree
 // 3 path (Kovasznay MLS, velocity order 3.0 instead of >= 3.7), hence
 // MomentumSystem::hermite_face_velocity is set only when FluidParams::order == 1, and not in a
-// run with a porous sink, whose interfaces are kinks of u (momentum_predictor.cpp).
+// run with a porous sink, whose interfaces are kinks of u (momentum_predictor.cpp). On faces
+// between two tetrahedra (order 1, FluidState::face_mean_u non-empty) the face-mean correction of
+// tet_face_mean.hpp is added to u_corr as well: it turns the centroid value into the face mean
+// (the centroid rule is not conservative on tets) and uses fitted gradients in the two terms.
 //
 // High-order pressure term (method.md §1.11, the default for MLS degrees p >= 2; FluidSolver
 // passes pressure_jump): on internal faces the classical bracket is replaced by the face mean of

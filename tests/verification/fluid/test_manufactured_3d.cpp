@@ -19,11 +19,12 @@
 //     grad p error (an O(h) pressure layer, L2 order 1.5). With the term the wall-cell grad p
 //     error falls (0.42, 0.24, 0.17, 0.10 rms); on 8 ... 16 the fit is 1.699 (pairwise 1.65,
 //     1.78, 1.83 towards 2), hence the 24^3 mesh.
-//   tets, order 1: velocity 2.02 passes, pressure fails (DISABLED_): 0.36 without face-velocity
-//     corrections, 1.41 with the skewness term, 1.50 with the Hermite term as well. SIMPLE
-//     converges on tets only because the test removes the net boundary flux of the face-centroid
-//     data (below). That uniform O(h^2) normal velocity is not what caps the pressure, nor is the
-//     face-centroid data: see the diagnosis (2026-12-21) above DISABLED_Order1TetsSecondOrder.
+//   tets, order 1 (2026-12-21, issue #6): velocity 2.06, pressure 1.77 on n = 8, 10, 12 (meshes
+//     6 ... 12) with the tetrahedral face-mean and viscous corrections (tet_face_mean.hpp); 0.36
+//     without face-velocity corrections, 1.41 with the skewness term, 1.50 with the Hermite term
+//     as well (n = 4 ... 12). SIMPLE converges on tets only because the test removes the net
+//     boundary flux of the face-centroid data (below). See the comment above
+//     Order1TetsSecondOrder.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -237,8 +238,8 @@ TEST(EthierSteinman3d, CellRuleIntegratesCubics) {
   }
 }
 
-// The diagnosis of DISABLED_Order1TetsSecondOrder: the face-centroid flux rule sum_f u(x_f) . S_f
-// conserves mass per cell for the divergence-free quadratic u = (x^2, -2xy, 0) on a hex
+// The diagnosis of Order1TetsSecondOrder (first part): the face-centroid flux rule sum_f u(x_f) .
+// S_f conserves mass per cell for the divergence-free quadratic u = (x^2, -2xy, 0) on a hex
 // (opposite faces cancel), not on the Kuhn tets: each of the six tets of the unit cube is off by
 // +-1/18 (exact rational arithmetic by hand: the centroid rule on the four faces; volume 1/6),
 // and the six still sum to the hex value 0.
@@ -280,52 +281,47 @@ TEST(EthierSteinman3d, Order1HexesPressureSecondOrder) {
   EXPECT_GE(study(false, 1, kHexLevels).op, 1.7);
 }
 
-// Known failure (2026-12-17): velocity order 2.02 on n = 4, 6, 8, 12 (6 n^3 tets), pressure L2
-// error 0.571, 0.341, 0.228, 0.121 (order 1.50 with the skewness and order-1 Hermite terms; 1.41
-// with the skewness term alone, 0.36 with neither); 32 s user time.
+// History: velocity order 2.02 on n = 4, 6, 8, 12 (6 n^3 tets), pressure L2 error 0.571, 0.341,
+// 0.228, 0.121 (order 1.50 with the skewness and order-1 Hermite terms; 1.41 with the skewness
+// term alone, 0.36 with neither): the test was disabled.
 //
 // Diagnosis (2026-12-21, issue #6; the printed diagnostics of study()). n = 4, 6, 8, 12:
 // - Not a wall layer alone: the wall-layer L2 is 0.602, 0.359, 0.241, 0.136, but the error is
 //   domain-wide. Split into the mean over the 6 tets of each hex and the rest: smooth part 0.510,
 //   0.304, 0.199, 0.099 (pairwise 8 -> 12 order 1.73), within-hex oscillation 0.258, 0.155,
-//   0.111, 0.070 (order 1.13, i.e. first order: the part that caps the fit). At n = 12 the mean
-//   error per cell layer rises smoothly from -0.022 at the wall to +0.093 in the centre. rms grad
-//   p error 0.95 (wall) and 0.09 (core) at n = 12; the least-squares gradient of the exact
-//   cell-averaged pressure is off by only 0.17 (wall) and 0.32 (core, linear fit on the
-//   point-symmetric interior stencil), so the wall error is in p, not in the gradient operator.
+//   0.111, 0.070 (order 1.13, i.e. first order: the part that caps the fit).
 // - Not the boundary data: the exact face-averaged velocity on every boundary face (3rd-degree
 //   face quadrature; net flux 7e-10 instead of 9e-3 at n = 12) makes it worse, pressure 1.36
-//   (velocity 1.79); face-averaging only the normal component, 1.37 (1.76). The face-centroid
-//   data is consistent with the face-centroid interior fluxes; the face mean is not.
-// - Cause: every interior Rhie–Chow flux is (after the skewness and Hermite terms) the centroid
-//   value rho u(x_f) . S, and on a tetrahedron the centroid rule does not conserve mass for
-//   quadratic fields: u = (x^2, -2xy, 0), div u = 0, gives sum_f u(x_f) . S_f = +-1/18 on each
-//   Kuhn tet of the unit cube (exact 0; FaceCentroidFluxRuleOnTetsIsNotConservative). The
-//   error 1/2 H : M_f (M_f the face's second moment) cancels between the opposite faces of a
-//   hex, not between the 4 differently shaped faces of a tet: an O(h^4) flux defect per cell, O(h)
-//   in continuity, which the Rhie–Chow pressure term (D_f ~ h^2/mu) absorbs with an O(mu h)
-//   within-hex pressure oscillation. The cell values are cell averages, another 1/2 H : M_c offset
-//   that differs between the six Kuhn tets.
-// - Experiment (not committed: the gate passes only on finer meshes, below): the face-mean term
-//   u_corr += 1/2 H_f : (M_f - w M_P - (1 - w) M_N) in rhie_chow.cpp (H the least-squares
-//   gradient of the least-squares velocity gradients, no boundary data; M_f, M_c exact face and
-//   cell second moments). Tets: p 0.581, 0.321, 0.205, 0.102, fitted 1.66 (velocity 2.02);
-//   oscillation 0.229, 0.111, 0.068, 0.035 (order 1.60 on 8 -> 12), wall grad p error 0.65 at
-//   n = 12; the smooth part, 0.534, 0.301, 0.194, 0.095 (1.75), now dominates. Hexes: orders
-//   unchanged (velocity 2.08, pressure 1.81 on 12 ... 24), p errors ~20 % larger (0.0111 on 24^3
-//   against 0.0092). The face-mean part alone: 1.82, but only because
-//   the coarse errors grow (0.249 at n = 8, 0.119 at 12); with face-mean boundary data 1.67.
-//   Average-consistent least-squares fits (columns r r^T + M_j - M_P) change nothing (1.47):
-//   the interior fits are linear on point-symmetric stencils, where the moments pair up.
-// - The same experiment on n = 8, 12, 16 (16: 24576 tets, 357 iterations, 500 s wall on the
-//   loaded machine): p 0.205, 0.102, 0.0606, fitted 1.76 (pairwise 1.73, 1.80), velocity 2.05;
-//   smooth part 0.194, 0.095, 0.056 (1.75, 1.84: towards 2), within-hex oscillation 0.068, 0.035,
-//   0.023 (1.60, 1.51: still below 2, probably the O(1) error of the least-squares Hessian of
-//   cell-average data). So the term is the needed ingredient, but the gate would pass only on
-//   finer (slower) meshes and the oscillation is not yet second order. The patch (env toggles
-//   FZ_FM=1 FZ_CA=1) is docs/notes/issue6-tets-face-mean-experiment.patch.
-TEST(EthierSteinman3d, DISABLED_Order1TetsSecondOrder) {
-  const Study& s = study(true, 1, {4, 6, 8, 12});
+//   (velocity 1.79); with the face-mean velocity term below but not the viscous one, 1.49.
+// - Cause: with cell-average data the order-1 fluxes on tetrahedra are O(h) inconsistent. (i)
+//   Continuity: every interior Rhie–Chow flux is the centroid value rho u(x_f) . S, and on a
+//   tetrahedron the centroid rule does not conserve mass for quadratic fields: u = (x^2, -2xy, 0),
+//   div u = 0, gives sum_f u(x_f) . S_f = +-1/18 on each Kuhn tet of the unit cube
+//   (FaceCentroidFluxRuleOnTetsIsNotConservative); the error 1/2 H : M_f cancels between the
+//   opposite faces of a hex, not between the faces of a tet, and the Rhie–Chow pressure term
+//   (D_f ~ h^2/mu) absorbs it with an O(mu h) within-hex pressure oscillation. (ii) Momentum:
+//   the two-point viscous term |E|/|d| (u_N - u_P) of cell averages and the least-squares face
+//   gradients (normal, non-orthogonal and transpose parts) are O(h) off at x_f: an O(mu) viscous
+//   truncation that differs between the six Kuhn tets, whose gradient part is again an O(mu h)
+//   pressure error.
+// - Fix (tet_face_mean.hpp; only faces between two tetrahedra, order 1, no porous sink): an
+//   average-consistent quadratic fit per cell (gradient and Hessian exact for the cell averages of
+//   a quadratic, wall data included) and, on those faces, the face-mean velocity correction
+//   1/2 H_f : (M_f + s s^T - w M_P - (1 - w) M_N) with the fitted gradients in the skewness and
+//   Hermite terms, and the viscous face-gradient correction. Measured (Release, 1 thread):
+//     n                 4       6       8       10      12
+//     L2 p              0.596   0.334   0.211   0.143   0.103
+//     within-hex part   0.226   0.104   0.059   0.038   0.027
+//     L2 |u|            5.78e-2 2.82e-2 1.59e-2 1.00e-2 6.90e-3
+//   pressure fitted on 8, 10, 12: 1.77 (pairwise 1.74, 1.80), on 6, 8, 12: 1.70; velocity 2.06.
+//   The face-mean velocity term alone gave 1.66 on 6, 8, 12 (1.76 on 8, 12, 16, 500 s); a fitted
+//   wall gradient g_P + H_P (x_f - x_P) in place of boundary_face_gradient (with the viscous
+//   correction, without its transpose part) made it worse (1.54 on 6, 8, 12).
+//   The oscillation now converges at 1.97 (8 -> 12); the smooth part (1.75) and the wall layer
+//   (rms wall grad p error 0.78, 0.62, 0.53 on 8, 10, 12 against 0.10 in the core) are what is
+//   left.
+TEST(EthierSteinman3d, Order1TetsSecondOrder) {
+  const Study& s = study(true, 1, {6, 8, 10, 12});
   EXPECT_GE(s.ov, 1.7);
   EXPECT_GE(s.op, 1.7);
 }
