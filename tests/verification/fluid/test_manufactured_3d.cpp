@@ -313,7 +313,9 @@ TEST(EthierSteinman3d, Order1HexesPressureSecondOrder) {
 //     L2 p              0.596   0.334   0.211   0.143   0.103
 //     within-hex part   0.226   0.104   0.059   0.038   0.027
 //     L2 |u|            5.78e-2 2.82e-2 1.59e-2 1.00e-2 6.90e-3
-//   pressure fitted on 8, 10, 12: 1.77 (pairwise 1.74, 1.80), on 6, 8, 12: 1.70; velocity 2.06.
+//   pressure fitted on 8, 10, 12: 1.77 (pairwise 1.74, 1.80), on 6, 8, 12: 1.70; velocity 2.06;
+//   on 10, 12, 16 (n = 16: 166 s, not in the suite) 1.83. Without the viscous correction the
+//   same meshes give 1.73 (oscillation 0.039 at n = 12, order 1.64 instead of 1.97).
 //   The face-mean velocity term alone gave 1.66 on 6, 8, 12 (1.76 on 8, 12, 16, 500 s); a fitted
 //   wall gradient g_P + H_P (x_f - x_P) in place of boundary_face_gradient (with the viscous
 //   correction, without its transpose part) made it worse (1.54 on 6, 8, 12).
