@@ -60,13 +60,7 @@ void BM_FilterCase(benchmark::State& state) {
   }
   coupling::FilterCaseParams p;
   if (std::getenv("FRAZIL_FILTER_SHORT")) {
-    p.length = 0.02;
-    p.height = 0.01;
-    p.filter_x = 0.01;
-    p.nx = 20;
-    p.ny = 10;
-    p.injection.concentration_ppm = 50000;
-    p.steps = 400;
+    p.use_short_case();
     p.snapshot_times = {0.1, 0.2, 0.4};
   }
   if (const char* s = std::getenv("FRAZIL_FILTER_STEPS")) p.steps = std::atol(s);

@@ -56,6 +56,17 @@ particles::ParticleSystemConfig FilterCaseParams::default_particles() {
   return c;
 }
 
+void FilterCaseParams::use_short_case() {
+  length = 0.02;
+  height = 0.01;
+  filter_x = 0.01;
+  nx = 20;
+  ny = 10;
+  injection.concentration_ppm = 50000;
+  steps = 400;
+  snapshot_times = {};
+}
+
 void FilterCaseParams::use_paper_mode() {
   coupling.mode = CouplingMode::paper;
   coupling.map_2d_to_3d = false;

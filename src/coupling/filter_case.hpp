@@ -67,6 +67,10 @@ struct FilterCaseParams {
   static fluid::FluidParams default_fluid();
   static InjectionParams default_injection();
   static particles::ParticleSystemConfig default_particles();
+  // The shortened case of the regression tests (docs/validation/coupling.md §5): a 2 cm x 1 cm
+  // channel, filter at 1 cm, 1 mm cells (20 x 10), 50 000 ppm so that a deposit forms in 0.4 s,
+  // 400 steps, no snapshots.
+  void use_short_case();
   // Switches coupling, particle drag law and fluid sink viscosity to the paper's model.
   void use_paper_mode();
   void use_consistent_mode();

@@ -26,17 +26,10 @@ struct Sample {
 
 TEST(PumpCurveFilter, FlowFallsAlongThePumpCurveAsTheFilterClogs) {
   FilterCaseParams p;
+  p.use_short_case();
   p.name = "pump_curve_filter";
-  p.length = 0.02;
-  p.height = 0.01;
-  p.filter_x = 0.01;
-  p.nx = 20;
-  p.ny = 10;
-  p.injection.concentration_ppm = 50000;
   p.inlet_velocity = 0.1;  // Q = 1e-3 m^2/s at the start
   p.pump_curve = fluid::PumpCurve::quadratic(kDp0, kQ0);
-  p.steps = 400;
-  p.snapshot_times = {};
   std::vector<Sample> s;
   FilterCallbacks cb;
   cb.on_step = [&](const FilterMonitors& m) {

@@ -22,16 +22,9 @@ namespace {
 
 TEST(ShortFilterPaperMode, StepsConvergeAndNoCellOutrunsTheContinuityBound) {
   FilterCaseParams p;
+  p.use_short_case();
   p.name = "filter2d_paper_short";
-  p.length = 0.02;
-  p.height = 0.01;
-  p.filter_x = 0.01;
-  p.nx = 20;
-  p.ny = 10;
-  p.injection.concentration_ppm = 50000;
-  p.steps = 400;
   p.use_paper_mode();
-  p.snapshot_times.clear();
   for (int k = 1; k <= 80; ++k) p.snapshot_times.push_back(0.005 * k);  // every 5 ms
   Real max_speed = 0;
   Index snapshots = 0, unconverged = 0;

@@ -21,15 +21,9 @@ namespace {
 
 FilterCaseParams short_case(long steps) {
   FilterCaseParams p;
+  p.use_short_case();
   p.name = "filter2d_short";
-  p.length = 0.02;
-  p.height = 0.01;
-  p.filter_x = 0.01;
-  p.nx = 20;
-  p.ny = 10;
-  p.injection.concentration_ppm = 50000;
   p.steps = steps;
-  p.snapshot_times = {};
   return p;
 }
 
