@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "fluid/gradient.hpp"
 #include "fluid/sink_consistent_gradient.hpp"
@@ -63,6 +64,14 @@ Real worst_error(const Case& c, const LeastSquaresGradient& op, bool wall_rows) 
   return worst;
 }
 
+// Worst relative slope errors (interior rows, wall rows) of the fit with the case's jump factors.
+std::pair<Real, Real> errors_with_jump_factors(const Case& c) {
+  const std::vector<unsigned char> mask(static_cast<std::size_t>(c.mesh.n_boundary_faces()), 0);
+  LeastSquaresGradient op(c.mesh, mask);
+  op.set_entry_scale(sink_consistent_scale(op, c.a_tilde, c.sink));
+  return {worst_error(c, op, false), worst_error(c, op, true)};
+}
+
 TEST(SinkConsistentGradient, ExactSlopesOnBothSidesOfADarcyJump) {
   for (const Real contrast : {10.0, 1e5}) {
     Case c = darcy_jump(contrast);
@@ -97,12 +106,7 @@ TEST(SinkConsistentGradient, ExactSlopesOnBothSidesOfADarcyJump) {
 // the deposit a gradient ~contrast times their own, and 5-20 m/s velocities in a 0.1 m/s run.
 TEST(SinkConsistentGradient, ExactSlopesBesideAOneCellDenseColumn) {
   for (const Real contrast : {10.0, 1e5}) {
-    Case c = darcy_jump(contrast, true);
-    const std::vector<unsigned char> mask(static_cast<std::size_t>(c.mesh.n_boundary_faces()), 0);
-    LeastSquaresGradient op(c.mesh, mask);
-    op.set_entry_scale(sink_consistent_scale(op, c.a_tilde, c.sink));
-    const Real interior = worst_error(c, op, false);
-    const Real wall = worst_error(c, op, true);
+    const auto [interior, wall] = errors_with_jump_factors(darcy_jump(contrast, true));
     std::printf(
         "dense column, contrast %g: worst relative slope error with the jump factors, "
         "interior rows %.3g, wall rows %.3g\n",
@@ -129,11 +133,7 @@ TEST(SinkConsistentGradient, ClearCellsKeepTheirOwnSlopeBesideADeposit) {
       c.p[k] = g_clear * 0.5 + c.slope[k] * (x - 0.5);  // the shut slope, continuous at x_i
     }
   }
-  const std::vector<unsigned char> mask(static_cast<std::size_t>(c.mesh.n_boundary_faces()), 0);
-  LeastSquaresGradient op(c.mesh, mask);
-  op.set_entry_scale(sink_consistent_scale(op, c.a_tilde, c.sink));
-  const Real interior = worst_error(c, op, false);
-  const Real wall = worst_error(c, op, true);
+  const auto [interior, wall] = errors_with_jump_factors(c);
   std::printf(
       "clear slope -5 beside a 1e5 deposit: worst relative slope error, interior rows "
       "%.3g, wall rows %.3g\n",
