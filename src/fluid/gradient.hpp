@@ -33,7 +33,8 @@ class GradientOperator {
 
 class LeastSquaresGradient final : public GradientOperator {
  public:
-  // dirichlet[fb] != 0 marks boundary faces whose value joins the stencil.
+  // dirichlet[fb] != 0 marks boundary faces whose value joins the stencil. The mesh must outlive
+  // the operator (set_entry_scale refits from its geometry).
   LeastSquaresGradient(const mesh::Mesh& mesh, const std::vector<unsigned char>& dirichlet);
   void apply(std::span<const Real> cell_values, std::span<const Real> boundary_values,
              std::span<Vec3> grad) const override;
