@@ -57,6 +57,15 @@ std::optional<MisplacedCharacter> find_non_ascii_outside_strings(std::string_vie
   Context context = Context::code;
   int line = 1;
   int column = 1;
+  // The last non-blank character of code on this line ('\n' at its start). A quote opens a
+  // string only where TOML can have one, after = [ , { . or at the start of a line: toml++
+  // scans a quote inside a bare value (1979-05-"7T0...) as part of that value, and then the
+  // non-ASCII characters after it too (found by tests/fuzz).
+  char previous = '\n';
+  auto may_open_string = [&]() {
+    return previous == '\n' || previous == '=' || previous == '[' || previous == ',' ||
+           previous == '{' || previous == '.';
+  };
   std::size_t i = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
   auto starts_with = [&](std::string_view token) { return text.substr(i, token.size()) == token; };
   // Closes a multi-line string at `i`: the delimiter may be followed by up to two quotes that
@@ -67,6 +76,7 @@ std::optional<MisplacedCharacter> find_non_ascii_outside_strings(std::string_vie
     i += run;
     column += static_cast<int>(run);
     context = Context::code;
+    previous = quote;
   };
   while (i < text.size()) {
     const char c = text[i];
@@ -75,6 +85,7 @@ std::optional<MisplacedCharacter> find_non_ascii_outside_strings(std::string_vie
       ++line;
       column = 1;
       ++i;
+      previous = '\n';
       // A newline ends comments and (invalid) one-line strings; the parser reports the latter.
       if (context == Context::comment || context == Context::basic || context == Context::literal) {
         context = Context::code;
@@ -93,6 +104,8 @@ std::optional<MisplacedCharacter> find_non_ascii_outside_strings(std::string_vie
       case Context::code:
         if (c == '#') {
           context = Context::comment;
+        } else if ((c == '"' || c == '\'') && !may_open_string()) {
+          previous = c;  // not a string here: the parser reports the misplaced quote
         } else if (starts_with("\"\"\"")) {
           context = Context::multiline_basic;
           i += 2;
@@ -105,6 +118,8 @@ std::optional<MisplacedCharacter> find_non_ascii_outside_strings(std::string_vie
           context = Context::basic;
         } else if (c == '\'') {
           context = Context::literal;
+        } else if (c != ' ' && c != '\t' && c != '\r') {
+          previous = c;
         }
         break;
       case Context::comment:
@@ -121,10 +136,16 @@ std::optional<MisplacedCharacter> find_non_ascii_outside_strings(std::string_vie
           close_multiline('"');
           continue;
         }
-        if (context == Context::basic && c == '"') context = Context::code;
+        if (context == Context::basic && c == '"') {
+          context = Context::code;
+          previous = c;
+        }
         break;
       case Context::literal:
-        if (c == '\'') context = Context::code;
+        if (c == '\'') {
+          context = Context::code;
+          previous = c;
+        }
         break;
       case Context::multiline_literal:
         if (starts_with("'''")) {

@@ -15,15 +15,18 @@ namespace {
 
 TEST(TomlTextGuard, AcceptsNonAsciiInsideStringsAndComments) {
   for (const char* text : {
-           "a = \"" GHE "\"\n",                       // basic string
-           "a = '" GHE "'\n",                         // literal string
-           "a = \"\"\"\n" GHE "\n\"\"\"\n",           // multi-line basic
-           "a = '''\n" GHE "\n'''\n",                 // multi-line literal
-           "a = 1 # " GHE "\n",                       // comment
-           "# " GHE "\n[s]\n",                        // comment line
-           "\"" GHE "\" = 1\n",                       // quoted key
-           "a = \"x\\\"" GHE "\"\n",                  // after an escaped quote: still inside
-           "a = \"\"\"x\"\"\"\"\nb = \"" GHE "\"\n",  // closing delimiter with an extra quote
+           "a = \"" GHE "\"\n",                             // basic string
+           "a = '" GHE "'\n",                               // literal string
+           "a = \"\"\"\n" GHE "\n\"\"\"\n",                 // multi-line basic
+           "a = '''\n" GHE "\n'''\n",                       // multi-line literal
+           "a = 1 # " GHE "\n",                             // comment
+           "# " GHE "\n[s]\n",                              // comment line
+           "\"" GHE "\" = 1\n",                             // quoted key
+           "a = \"x\\\"" GHE "\"\n",                        // after an escaped quote: still inside
+           "a = \"\"\"x\"\"\"\"\nb = \"" GHE "\"\n",        // closing delimiter with an extra quote
+           "a = [\"x\", '" GHE "',\n  \"" GHE "\"]\n",      // array items, one on a new line
+           "t = { \"" GHE "\" = 1, k.\"" GHE "\" = 2 }\n",  // inline table, dotted key
+           "[a.\"" GHE "\"]\n[[ \"" GHE "\" ]]\n",          // table headers
            "\xEF\xBB\xBF"
            "a = 1\n",  // byte-order mark
        }) {
@@ -44,6 +47,10 @@ TEST(TomlTextGuard, FindsNonAsciiInKeysAndValuesWithItsPosition) {
            Case{"a = \"\"\"x\"\"\"\"\n" GHE " = 1\n", 2, 1, 0x490},
            Case{"a = '''x'''\nb = 1" GHE "\n", 2, 6, 0x490},
            Case{"a = [1,\n  2, # " GHE "\n  " GHE "]\n", 3, 3, 0x490},
+           // A quote inside a bare value does not open a string (toml++ scans on through it
+           // and reached undefined behaviour on U+011D; fuzzer finding).
+           Case{"c = 1979-05-\"7T0;2\xc4\x9d\"\n", 1, 19, 0x11D},
+           Case{"a = x'" GHE "'\n", 1, 7, 0x490},
        }) {
     const auto found = find_non_ascii_outside_strings(c.text);
     ASSERT_TRUE(found) << c.text;
