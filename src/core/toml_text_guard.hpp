@@ -24,8 +24,9 @@ struct MisplacedCharacter {
 
 // The first non-ASCII character outside quoted strings (basic, literal, multi-line) and
 // comments, if any. A quote opens a string only where TOML allows one (after = [ , { . or at the
-// start of a line); elsewhere toml++ reads it as part of a bare value. A UTF-8 byte-order mark at the very start is allowed. Malformed UTF-8 is
-// not reported here: toml++ rejects it with its own message.
+// start of a line); elsewhere toml++ reads it as part of a bare value. A UTF-8 byte-order mark at
+// the very start is allowed. Malformed UTF-8 is not reported here: toml++ rejects it with its own
+// message.
 std::optional<MisplacedCharacter> find_non_ascii_outside_strings(std::string_view text);
 
 }  // namespace frazil::config
