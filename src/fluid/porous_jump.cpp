@@ -131,7 +131,6 @@ void PorousJump::bind_gradient(const LeastSquaresGradient& op) {
   const Index ni = m.n_internal_faces();
   const auto offset = op.stencil_offset();
   const auto source = op.stencil_source();
-  const auto coeff = op.stencil_coeff();
   // Zone faces of each cell (slots), for a local search of the faces between two cells.
   std::vector<std::vector<Index>> cell_slots(static_cast<std::size_t>(m.n_cells()));
   for (std::size_t k = 0; k < faces_.size(); ++k) {
@@ -179,7 +178,7 @@ void PorousJump::bind_gradient(const LeastSquaresGradient& op) {
       }
       std::sort(cand.begin(), cand.end());
       cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
-      Crossing x{c, k, coeff[k], static_cast<Index>(slot_.size()), 0, alt};
+      Crossing x{c, k, static_cast<Index>(slot_.size()), 0, alt};
       fit_jump_at(xs, cand, sc);
       x.end = static_cast<Index>(slot_.size());
       crossings_.push_back(x);
@@ -246,13 +245,15 @@ void PorousJump::fit_jump_at(const Vec3& xs, const std::vector<Index>& cand, Ind
 
 void PorousJump::add_to_gradient(std::span<const Real> jumps, std::span<Vec3> grad) const {
   // grad_c = sum_k coeff_k (phi_k - phi_c) with phi_k -> phi_k + sign J(x_k) (k across the zone).
-  const std::span<const Real> theta = op_ != nullptr ? op_->entry_scale() : std::span<const Real>{};
+  if (op_ == nullptr) return;  // no crossings before bind_gradient
+  const std::span<const Real> theta = op_->entry_scale();
+  const std::span<const Vec3> coeff = op_->active_coeff();  // with the clear-side refits
   for (const Crossing& x : crossings_) {
-    if (op_ != nullptr && op_->uses_alternate(x.cell) != x.alternate) continue;  // inactive entry
+    if (op_->uses_alternate(x.cell) != x.alternate) continue;  // inactive entry
     Real j = 0.0;
     for (Index q = x.begin; q < x.end; ++q) j += weight_[q] * jumps[slot_[q]];
     if (!theta.empty()) j *= theta[static_cast<std::size_t>(x.entry)];
-    grad[x.cell] += (op_ != nullptr ? op_->active_coeff()[x.entry] : x.coeff) * j;
+    grad[x.cell] += coeff[x.entry] * j;
   }
 }
 

@@ -112,8 +112,7 @@ class PorousJump {
  private:
   struct Crossing {
     Index cell;
-    Index entry;  // the stencil entry of op (for its factor theta)
-    Vec3 coeff;
+    Index entry;       // the stencil entry of op (its coefficient and factor theta)
     Index begin, end;  // J(x_k) (signed for this cell's side) = sum weight_[q] J[slot_[q]]
     bool alternate;    // an entry of the cell's alternate (one-ring) fit (gradient.hpp)
   };

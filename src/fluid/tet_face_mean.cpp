@@ -208,17 +208,23 @@ void TetFaceMean::fit(std::span<const Real> cell_values, std::span<const Real> b
   }
 }
 
+TetFaceMean::FaceState TetFaceMean::face_state(std::size_t k, std::span<const Vec3> grad_ls,
+                                               std::span<const Vec3> grad,
+                                               std::span<const Mat3> hess) const {
+  const Index f = faces_[k];
+  const Index P = mesh_->owner(f), N = mesh_->neighbour(f);
+  const Real w = weight_[k];
+  return {f, w, Mat3(w * hess[P] + (1.0 - w) * hess[N]), Vec3(grad[P] - grad_ls[P]),
+          Vec3(grad[N] - grad_ls[N])};
+}
+
 void TetFaceMean::add_face_terms(int component, std::span<const Vec3> grad_ls,
                                  std::span<const Vec3> grad, std::span<const Mat3> hess,
                                  std::span<Vec3> du) const {
   for (std::size_t k = 0; k < faces_.size(); ++k) {
-    const Index f = faces_[k];
-    const Index P = mesh_->owner(f), N = mesh_->neighbour(f);
-    const Real w = weight_[k];
-    const Mat3 hf = w * hess[P] + (1.0 - w) * hess[N];
     // Skewness and Hermite terms (rhie_chow.hpp) with the fitted instead of the least-squares
     // gradients: the difference of the two.
-    const Vec3 dp = grad[P] - grad_ls[P], dn = grad[N] - grad_ls[N];
+    const auto [f, w, hf, dp, dn] = face_state(k, grad_ls, grad, hess);
     const Real skew = (w * dp + (1.0 - w) * dn).dot(skew_[k]);
     const Real hermite = -0.5 * w * (1.0 - w) * (dn - dp).dot(d_[k]);
     du[f][component] += skew + hermite + 0.5 * hf.cwiseProduct(moment_[k]).sum();
@@ -229,11 +235,7 @@ void TetFaceMean::add_viscous_terms(int component, std::span<const Vec3> grad_ls
                                     std::span<const Vec3> grad, std::span<const Mat3> hess,
                                     bool transpose, std::span<Vec3> dv) const {
   for (std::size_t k = 0; k < faces_.size(); ++k) {
-    const Index f = faces_[k];
-    const Index P = mesh_->owner(f), N = mesh_->neighbour(f);
-    const Real w = weight_[k];
-    const Mat3 hf = w * hess[P] + (1.0 - w) * hess[N];
-    const Vec3 dp = grad[P] - grad_ls[P], dn = grad[N] - grad_ls[N];
+    const auto [f, w, hf, dp, dn] = face_state(k, grad_ls, grad, hess);
     const Real e_part =
         -0.5 * vcoeff_[k] * hf.cwiseProduct(vmoment_[k]).sum() + (hf * vmid_[k]).dot(ve_[k]);
     const Vec3 dg = w * dp + (1.0 - w) * dn + hf * skew_[k];

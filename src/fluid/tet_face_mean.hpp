@@ -100,6 +100,17 @@ class TetFaceMean {
                          std::span<const Mat3> hess, bool transpose, std::span<Vec3> dv) const;
 
  private:
+  // Face k: its id, owner weight, interpolated Hessian and the owner's and neighbour's fitted
+  // minus least-squares gradients (what both corrections start from).
+  struct FaceState {
+    Index f;
+    Real w;
+    Mat3 hess;
+    Vec3 d_owner, d_neighbour;
+  };
+  FaceState face_state(std::size_t k, std::span<const Vec3> grad_ls, std::span<const Vec3> grad,
+                       std::span<const Mat3> hess) const;
+
   const mesh::Mesh* mesh_;
   std::vector<Index> faces_;   // corrected internal faces (tetrahedra on both sides)
   std::vector<Real> weight_;   // their owner weights w
