@@ -91,14 +91,29 @@ TEST(TetFaceMean, HessianExactForQuadraticCellAverages) {
   EXPECT_GT(worst, 0.05);
 }
 
+// The corrections set up on the box and fitted to its cell averages (Dirichlet walls).
+struct FittedBox {
+  TetFaceMean face_mean;
+  std::vector<Vec3> grad;
+  std::vector<Mat3> hess;
+};
+FittedBox fit_box(const KuhnBox& s) {
+  const mesh::Mesh& m = s.mesh;
+  const LeastSquaresGradient ls(m, std::vector<unsigned char>(m.n_boundary_faces(), 1));
+  FittedBox fit{TetFaceMean(m, s.geom, ls),
+                std::vector<Vec3>(static_cast<std::size_t>(m.n_cells())),
+                std::vector<Mat3>(static_cast<std::size_t>(m.n_cells()))};
+  fit.face_mean.fit(s.cells, s.bnd, fit.grad, fit.hess);
+  return fit;
+}
+
 TEST(TetFaceMean, CorrectedInterpolationGivesFaceMeanOffset) {
   const KuhnBox s = kuhn_box(3);
   const mesh::Mesh& m = s.mesh;
-  const LeastSquaresGradient ls(m, std::vector<unsigned char>(m.n_boundary_faces(), 1));
-  const TetFaceMean fm(m, s.geom, ls);
-  std::vector<Mat3> hess(static_cast<std::size_t>(m.n_cells()));
-  std::vector<Vec3> grad(static_cast<std::size_t>(m.n_cells()));
-  fm.fit(s.cells, s.bnd, grad, hess);
+  const FittedBox fit = fit_box(s);
+  const TetFaceMean& fm = fit.face_mean;
+  const std::vector<Vec3>& grad = fit.grad;
+  const std::vector<Mat3>& hess = fit.hess;
   // grad_ls = 0: du is then the whole correction (skewness, Hermite, face mean) with the fitted
   // gradients, and the corrected linear interpolation of the cell averages is the face mean.
   const std::vector<Vec3> zero(static_cast<std::size_t>(m.n_cells()), Vec3::Zero());
@@ -124,11 +139,10 @@ TEST(TetFaceMean, CorrectedInterpolationGivesFaceMeanOffset) {
 TEST(TetFaceMean, ViscousCorrectionGivesCentroidGradientFlux) {
   const KuhnBox s = kuhn_box(3);
   const mesh::Mesh& m = s.mesh;
-  const LeastSquaresGradient ls(m, std::vector<unsigned char>(m.n_boundary_faces(), 1));
-  const TetFaceMean fm(m, s.geom, ls);
-  std::vector<Mat3> hess(static_cast<std::size_t>(m.n_cells()));
-  std::vector<Vec3> grad(static_cast<std::size_t>(m.n_cells()));
-  fm.fit(s.cells, s.bnd, grad, hess);
+  const FittedBox fit = fit_box(s);
+  const TetFaceMean& fm = fit.face_mean;
+  const std::vector<Vec3>& grad = fit.grad;
+  const std::vector<Mat3>& hess = fit.hess;
   const std::vector<Vec3> zero(static_cast<std::size_t>(m.n_cells()), Vec3::Zero());
   for (const bool transpose : {false, true}) {
     std::vector<Vec3> dv(static_cast<std::size_t>(m.n_internal_faces()), Vec3::Zero());
