@@ -98,10 +98,9 @@ BENCHMARK(BM_Box3D)
     ->ArgsProduct({{16, 32}, {1, 2, 3}})
     ->Iterations(5)
     ->Unit(benchmark::kMillisecond);
-// 64^3 = 262 144 cells: 3 warm-up and 3 measured outer iterations (seconds each), p = 1 only:
-// the MLS operators (p >= 2) grow linearly with the cells: 2.8 GB (p = 2) and 3.6 GB (p = 3)
-// at 32^3 since issue #6 (docs/performance/fluid.md), so ~23-28 GB at 64^3.
-BENCHMARK(BM_Box3D)->Args({64, 1})->Iterations(3)->Unit(benchmark::kMillisecond);
+// 64^3 = 262 144 cells: 3 warm-up and 3 measured outer iterations (seconds each). For p >= 2
+// the MLS operators take about 12-15 GB at 64^3 (docs/performance/fluid.md).
+BENCHMARK(BM_Box3D)->ArgsProduct({{64}, {1, 2, 3}})->Iterations(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace frazil::fluid

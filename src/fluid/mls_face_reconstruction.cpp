@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 #include <string>
 
 #include "core/error.hpp"
@@ -37,8 +38,28 @@ void add_monomials(int dim, int m, const Vec3& r, Real w, Real* out) {
   for (int c = 0; c < m; ++c) out[c] += w * monomial(dim, c, r);
 }
 
-// Gauss points per batch of the Gauss-point gradient operator.
+// Gauss points per batch of the Gauss-point gradient operator, cells per batch of the centroid
+// derivative operators.
 constexpr Index kGaussChunk = 8192;
+constexpr Index kCellChunk = 8192;
+
+// Rows are appended batch by batch. Once `done` of `total` items are in, grows the capacity of v
+// to its extrapolated final size (+5 %), where doubling would leave up to twice the final size
+// allocated, and three times while copying (GBs in 3D).
+template <class T>
+void reserve_extrapolated(std::vector<T>& v, Index done, Index total) {
+  if (done <= 0 || done >= total) return;
+  const double expected = static_cast<double>(v.size()) * static_cast<double>(total) / done;
+  if (static_cast<double>(v.capacity()) < expected) {
+    v.reserve(static_cast<std::size_t>(1.05 * expected));
+  }
+}
+
+// Releases the spare capacity when it is worth the copy (> 10 %).
+template <class T>
+void trim(std::vector<T>& v) {
+  if (v.capacity() > v.size() + v.size() / 10) v.shrink_to_fit();
+}
 
 }  // namespace
 
@@ -174,15 +195,7 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
   oo.shape.mode =
       options.full_derivatives ? mls::DerivativeMode::full : mls::DerivativeMode::diffuse;
   oo.shape.max_derivative = p;
-  const mls::Stencils cell_st = builder.build(centroids, so, near);
-  std::vector<Index> self(static_cast<std::size_t>(n_cells_));
-  std::iota(self.begin(), self.end(), 0);
-  {
-    const mls::MlsOperator cell_op =
-        mls::build_operator(builder, cell_st, centroids, centroids, self, oo, node_moments);
-    cell_stats_ = cell_op.stats();
-    build_side(mesh, cell_op, moments, p, low_);
-  }
+  cell_stats_ = build_side(mesh, builder, centroids, so, oo, near, node_moments, moments, low_);
 
   // Gradients at Gauss points: stencil and kernel centred at x_G, degree pg.
   const Index ng = n_gauss();
@@ -204,34 +217,20 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
     }
   }
   if (!options.values_only) {
-    const mls::Stencils gauss_st = builder.build(quad_.points, so, gnear);
-    std::vector<Index> gself(static_cast<std::size_t>(ng));
-    std::iota(gself.begin(), gself.end(), 0);
+    // Built about kGaussChunk points at a time, whole faces per batch (rows are independent, so
+    // the result is the same): the stencils and the full operator (value and gradient) of all
+    // points at once would outweigh the kept rows.
     oo.shape.max_derivative = 1;
-    // Built kGaussChunk rows at a time (rows are independent, so the result is the same) and
-    // kept as the gradient components (1..dim) only, the value (component 0) being unused:
-    // the full operator would briefly hold 4/3 of the kept rows on top of them.
-    grad_column_.reserve(gauss_st.nodes.size());
-    grad_coeff_.reserve(gauss_st.nodes.size() * static_cast<std::size_t>(dim_));
-    const std::span<const Vec3> points(quad_.points);
-    const std::span<const Index> owners(gself);
-    for (Index q0 = 0; q0 < ng; q0 += kGaussChunk) {
-      const auto nq = static_cast<std::size_t>(std::min(kGaussChunk, ng - q0));
-      const mls::MlsOperator op =
-          mls::build_operator(builder, gauss_st, points, points.subspan(q0, nq),
-                              owners.subspan(q0, nq), oo, node_moments);
-      gauss_stats_.merge(op.stats());
-      const auto off = op.offsets();
-      for (std::size_t r = 0; r < nq; ++r) {
-        for (Index nz = off[r]; nz < off[r + 1]; ++nz) {
-          grad_column_.push_back(op.column(nz));
-          for (int k = 0; k < dim_; ++k) grad_coeff_.push_back(op.coefficient(nz, 1 + k));
-        }
-        grad_offset_.push_back(static_cast<Index>(grad_column_.size()));
-      }
+    for (Index f0 = 0; f0 < mesh.n_faces();) {
+      Index f1 = f0;
+      while (f1 < mesh.n_faces() && quad_.offset[f1] - quad_.offset[f0] < kGaussChunk) ++f1;
+      append_gradient_rows(builder, so, oo, gnear, node_moments, f0, f1);
+      reserve_extrapolated(grad_column_, f1, mesh.n_faces());
+      reserve_extrapolated(grad_coeff_, f1, mesh.n_faces());
+      f0 = f1;
     }
-    grad_column_.shrink_to_fit();
-    grad_coeff_.shrink_to_fit();
+    trim(grad_column_);
+    trim(grad_coeff_);
   }
 
   // Jump term of gradient(): eta n / ((x_N - x_P) . n), or / ((x_f - x_P) . n) on Dirichlet faces.
@@ -266,29 +265,106 @@ MlsFaceReconstruction::MlsFaceReconstruction(const mesh::Mesh& mesh,
     so.degree = pg;
     oo.shape.degree = pg;
     oo.shape.max_derivative = pg;
-    const mls::Stencils high_st = builder.build(centroids, so, near);
-    const mls::MlsOperator cell_op_high =
-        mls::build_operator(builder, high_st, centroids, centroids, self, oo, node_moments);
-    build_side(mesh, cell_op_high, cell_central_moments(mesh, pg), pg, high_);
+    build_side(mesh, builder, centroids, so, oo, near, node_moments, cell_central_moments(mesh, pg),
+               high_);
   }
 }
 
-void MlsFaceReconstruction::build_side(const mesh::Mesh& mesh, const mls::MlsOperator& op,
-                                       const std::vector<Real>& moments, int degree,
-                                       Side& sd) const {
-  const int m = mls::basis_size(dim_, degree);
+void MlsFaceReconstruction::append_gradient_rows(const mls::StencilBuilder& builder,
+                                                 const mls::StencilOptions& so,
+                                                 const mls::OperatorOptions& oo,
+                                                 std::span<const std::uint8_t> gnear,
+                                                 std::span<const Real> node_moments, Index f0,
+                                                 Index f1) {
+  const Index q0 = quad_.offset[f0];
+  const auto nq = static_cast<std::size_t>(quad_.offset[f1] - q0);
+  const std::span<const Vec3> points = std::span<const Vec3>(quad_.points).subspan(q0, nq);
+  const mls::Stencils st = builder.build(points, so, gnear.subspan(q0, nq));
+  std::vector<Index> owners(nq);
+  std::iota(owners.begin(), owners.end(), 0);
+  const mls::MlsOperator op =
+      mls::build_operator(builder, st, points, points, owners, oo, node_moments);
+  gauss_stats_.merge(op.stats());
+  const auto off = op.offsets();
+  if (options_.point_gradients) {
+    for (std::size_t r = 0; r < nq; ++r) {
+      for (Index nz = off[r]; nz < off[r + 1]; ++nz) {
+        grad_column_.push_back(op.column(nz));
+        for (int k = 0; k < dim_; ++k) grad_coeff_.push_back(op.coefficient(nz, 1 + k));
+      }
+      grad_offset_.push_back(static_cast<Index>(grad_column_.size()));
+    }
+    return;
+  }
+  // Face rows: the weighted point rows merged by column (stable, so each column sums its points
+  // in their order).
+  struct Entry {
+    Index column;
+    Vec3 coeff;
+  };
+  std::vector<Entry> entries;
+  for (Index f = f0; f < f1; ++f) {
+    entries.clear();
+    for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
+      const Index r = q - q0;
+      for (Index nz = off[r]; nz < off[r + 1]; ++nz) {
+        Vec3 c = Vec3::Zero();
+        for (int k = 0; k < dim_; ++k) c[k] = quad_.weights[q] * op.coefficient(nz, 1 + k);
+        entries.push_back({op.column(nz), c});
+      }
+    }
+    std::stable_sort(entries.begin(), entries.end(),
+                     [](const Entry& a, const Entry& b) { return a.column < b.column; });
+    for (std::size_t i = 0; i < entries.size();) {
+      Vec3 c = entries[i].coeff;
+      std::size_t j = i + 1;
+      for (; j < entries.size() && entries[j].column == entries[i].column; ++j) {
+        c += entries[j].coeff;
+      }
+      grad_column_.push_back(entries[i].column);
+      for (int k = 0; k < dim_; ++k) grad_coeff_.push_back(c[k]);
+      i = j;
+    }
+    grad_offset_.push_back(static_cast<Index>(grad_column_.size()));
+  }
+}
+
+mls::MlsStats MlsFaceReconstruction::build_side(
+    const mesh::Mesh& mesh, const mls::StencilBuilder& builder, std::span<const Vec3> centroids,
+    const mls::StencilOptions& so, const mls::OperatorOptions& oo,
+    std::span<const std::uint8_t> near, std::span<const Real> node_moments,
+    const std::vector<Real>& moments, Side& sd) const {
+  const int m = mls::basis_size(dim_, oo.shape.degree);
   const int nd = m - 1;
   sd.n_deriv = nd;
-  const auto off = op.offsets();
-  sd.offset.assign(off.begin(), off.end());
-  sd.column.resize(static_cast<std::size_t>(op.n_nonzeros()));
-  sd.coeff.resize(sd.column.size() * static_cast<std::size_t>(nd));
-  for (Index nz = 0; nz < op.n_nonzeros(); ++nz) {
-    sd.column[nz] = op.column(nz);
-    for (int c = 1; c < m; ++c) {
-      sd.coeff[static_cast<std::size_t>(nz) * nd + c - 1] = op.coefficient(nz, c);
+  // Centroid derivative rows, kCellChunk cells at a time (rows are independent) into arrays
+  // sized from the stencils: the whole operator (value included) would briefly double them.
+  const mls::Stencils st = builder.build(centroids, so, near);
+  std::vector<Index> self(static_cast<std::size_t>(n_cells_));
+  std::iota(self.begin(), self.end(), 0);
+  mls::MlsStats stats;
+  sd.offset.assign(1, 0);
+  sd.column.clear();
+  sd.coeff.clear();
+  sd.column.reserve(st.nodes.size());  // a fallback's enlarged stencil may still grow them
+  sd.coeff.reserve(st.nodes.size() * static_cast<std::size_t>(nd));
+  for (Index c0 = 0; c0 < n_cells_; c0 += kCellChunk) {
+    const auto nc = static_cast<std::size_t>(std::min(kCellChunk, n_cells_ - c0));
+    const mls::MlsOperator op =
+        mls::build_operator(builder, st, centroids, centroids.subspan(c0, nc),
+                            std::span<const Index>(self).subspan(c0, nc), oo, node_moments);
+    stats.merge(op.stats());
+    const auto off = op.offsets();
+    for (std::size_t r = 0; r < nc; ++r) {
+      for (Index nz = off[r]; nz < off[r + 1]; ++nz) {
+        sd.column.push_back(op.column(nz));
+        for (int c = 1; c < m; ++c) sd.coeff.push_back(op.coefficient(nz, c));
+      }
+      sd.offset.push_back(static_cast<Index>(sd.column.size()));
     }
   }
+  trim(sd.column);
+  trim(sd.coeff);
   // Taylor factors [(x_G - x_C)^a - <(x - x_C)^a>_C] / a! of both sides of every Gauss point.
   const Index ni = mesh.n_internal_faces();
   const auto slots = static_cast<std::size_t>(2 * n_gauss());
@@ -309,6 +385,7 @@ void MlsFaceReconstruction::build_side(const mesh::Mesh& mesh, const mls::MlsOpe
       }
     }
   }
+  return stats;
 }
 
 void MlsFaceReconstruction::derivatives_of(const Side& sd, std::span<const Real> values,
@@ -338,17 +415,45 @@ void MlsFaceReconstruction::prepare(MlsField& field) const {
   }
 }
 
-Vec3 MlsFaceReconstruction::gradient(Index q, const MlsField& field) const {
-  Vec3 g = mls_gradient(q, field.values);
-  if (damping_[q].isZero()) return g;
+Vec3 MlsFaceReconstruction::jump_gradient(Index q, const MlsField& field) const {
+  if (damping_[q].isZero()) return Vec3::Zero();
   const Index b = boundary_column_[q];
   const Real right = b != kInvalidIndex ? field.values[b] : high_value_right(q, field);
-  return g + (right - high_value_left(q, field)) * damping_[q];
+  return (right - high_value_left(q, field)) * damping_[q];
+}
+
+Vec3 MlsFaceReconstruction::face_gradient(Index f, const MlsField& field) const {
+  Vec3 g = Vec3::Zero();
+  if (options_.point_gradients) {
+    for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
+      g += quad_.weights[q] * gradient(q, field);
+    }
+    return g;
+  }
+  g = row_gradient(f, field.values);
+  for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
+    g += quad_.weights[q] * jump_gradient(q, field);
+  }
+  return g;
+}
+
+Vec3 MlsFaceReconstruction::gradient(Index q, const MlsField& field) const {
+  const Vec3 g = mls_gradient(q, field.values);
+  return g + jump_gradient(q, field);
 }
 
 Vec3 MlsFaceReconstruction::mls_gradient(Index q, std::span<const Real> values) const {
+  if (!options_.point_gradients) {
+    throw std::logic_error(
+        "fluid MLS reconstruction: Gauss-point gradients need point_gradients (built with "
+        "face means only)");
+  }
+  return row_gradient(q, values);
+}
+
+Vec3 MlsFaceReconstruction::row_gradient(Index row, std::span<const Real> values) const {
   Vec3 g = Vec3::Zero();
-  for (Index nz = grad_offset_[q]; nz < grad_offset_[q + 1]; ++nz) {
+  for (Index nz = grad_offset_[row]; nz < grad_offset_[row + 1]; ++nz) {
     const Real v = values[grad_column_[nz]];
     const Real* c = grad_coeff_.data() + static_cast<std::size_t>(nz) * dim_;
     for (int k = 0; k < dim_; ++k) g[k] += c[k] * v;

@@ -60,6 +60,11 @@
 // order: the same to round-off. The Gauss-point gradient rows keep the dim gradient
 // coefficients (not the value) and values_only (the face-integral pressure gradient,
 // mls_gradient.hpp) builds no Gauss-point gradients and no jump term.
+// The viscous flux takes the gradient only as its face mean sum_G w_G (grad u)_G, so by default
+// the Gauss-point rows are summed into one row per face while they are built (issue #6: a 3D
+// cubic Gauss-point stencil has 60-150 nodes and the 4 points of a quad face share most of
+// them, so the face row is ~2.5x smaller than the 4 point rows); face_gradient() gives the mean.
+// point_gradients keeps the rows per point (gradient(q)), for the operator studies in the tests.
 //
 // Usage:
 //   MlsFaceReconstruction rec(mesh, {.degree = 2}, dirichlet_mask);
@@ -68,7 +73,7 @@
 //   rec.prepare(field);                            // after every change of field.values
 //   for q in rec.quadrature().offset[f] .. offset[f+1]:
 //     Real uL = rec.value_left(q, field), uR = rec.value_right(q, field);
-//     Vec3 g = rec.gradient(q, field);
+//   Vec3 g = rec.face_gradient(f, field);          // sum_G w_G (grad u)_G over the face's points
 
 #include <cstdint>
 #include <span>
@@ -94,6 +99,8 @@ struct MlsReconstructionOptions {
   // Side values only: no Gauss-point gradients and no jump rows (gradient(), mls_gradient()
   // must not be called; high_value_* give the degree-p values). The side values are the same.
   bool values_only = false;
+  // Keep the Gauss-point gradient rows per point, for gradient(q); default: their face means only.
+  bool point_gradients = false;
 };
 
 // Central moments <(x - x_c)^a>_c of every cell for |a| <= degree, ordered like the MLS basis
@@ -147,10 +154,15 @@ class MlsFaceReconstruction {
     return jump_high_ ? side_value(high_, 2 * q + 1, field.values, field.high_derivatives)
                       : value_right(q, field);
   }
-  // Damped gradient (see above); mls_gradient: the MLS part alone (field.values only). Not
-  // with values_only.
+  // Face mean of the damped gradient (see above), sum_G w_G (grad u)_G over the Gauss points of
+  // face f (weights summing to 1). Not with values_only.
+  Vec3 face_gradient(Index f, const MlsField& field) const;
+  // Damped gradient at Gauss point q; mls_gradient: the MLS part alone (field.values only).
+  // Only with point_gradients (else std::logic_error).
   Vec3 gradient(Index q, const MlsField& field) const;
   Vec3 mls_gradient(Index q, std::span<const Real> values) const;
+  // Coefficients held by the gradient rows (each one dim values and a column).
+  Index gradient_nonzeros() const { return static_cast<Index>(grad_column_.size()); }
 
   // Statistics of the two MLS batches (centroid derivatives, Gauss-point gradients).
   // (values_only: gauss_stats() is empty.)
@@ -179,8 +191,14 @@ class MlsFaceReconstruction {
     for (int k = 0; k < sd.n_deriv; ++k) s += t[k] * d[k];
     return values[c] + s;
   }
-  void build_side(const mesh::Mesh& mesh, const mls::MlsOperator& op,
-                  const std::vector<Real>& moments, int degree, Side& sd) const;
+  // Fills sd with the centroid derivative rows of degree oo.shape.degree (stencils `so`, near:
+  // the enlarged-stencil flags per cell) and the Taylor factors from the cell moments of that
+  // degree. Returns the operator's statistics.
+  mls::MlsStats build_side(const mesh::Mesh& mesh, const mls::StencilBuilder& builder,
+                           std::span<const Vec3> centroids, const mls::StencilOptions& so,
+                           const mls::OperatorOptions& oo, std::span<const std::uint8_t> near,
+                           std::span<const Real> node_moments, const std::vector<Real>& moments,
+                           Side& sd) const;
   void derivatives_of(const Side& sd, std::span<const Real> values, std::vector<Real>& out) const;
 
   MlsReconstructionOptions options_;
@@ -192,7 +210,16 @@ class MlsFaceReconstruction {
   // Statistics of the centroid-derivative operator (derivatives up to order p at the
   // centroids) and of the Gauss-point gradient operator.
   mls::MlsStats cell_stats_, gauss_stats_;
-  // Gauss-point MLS gradient rows: coefficient of d/dx_k at grad_coeff_[nz * dim_ + k].
+  // Appends the Gauss-point gradient rows of faces [f0, f1): per point, or summed per face.
+  void append_gradient_rows(const mls::StencilBuilder& builder, const mls::StencilOptions& so,
+                            const mls::OperatorOptions& oo, std::span<const std::uint8_t> gnear,
+                            std::span<const Real> node_moments, Index f0, Index f1);
+  Vec3 row_gradient(Index row, std::span<const Real> values) const;
+  // The jump term at Gauss point q (zero where damping_[q] is).
+  Vec3 jump_gradient(Index q, const MlsField& field) const;
+
+  // MLS gradient rows, one per Gauss point (point_gradients) or per face: coefficient of d/dx_k
+  // at grad_coeff_[nz * dim_ + k].
   std::vector<Index> grad_offset_{0}, grad_column_;
   std::vector<Real> grad_coeff_;
   Side low_;  // degree p

@@ -84,6 +84,7 @@ void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
       uR.assign(static_cast<std::size_t>(nq), {0.0, 0.0, 0.0});
       un.assign(static_cast<std::size_t>(nq), 0.0);
       std::array<Vec3, 3> gq{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+      for (int i = 0; i < dim; ++i) gq[i] = rec->face_gradient(f, field[i]);
       Real un_mean = 0.0;
       for (Index k = 0; k < nq; ++k) {
         const Index q = q0 + k;
@@ -91,7 +92,6 @@ void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
           uL[k][i] = rec->value_left(q, field[i]);
           uR[k][i] = rec->value_right(q, field[i]);
           un[k] += 0.5 * (uL[k][i] + uR[k][i]) * s[i];
-          gq[i] += qd.weights[q] * rec->gradient(q, field[i]);
         }
         un_mean += qd.weights[q] * un[k];
       }
@@ -156,13 +156,11 @@ void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
           const auto& qd = rec->quadrature();
           std::array<Real, 3> conv{0.0, 0.0, 0.0};
           std::array<Vec3, 3> gq{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+          for (int i = 0; i < dim; ++i) gq[i] = rec->face_gradient(f, field[i]);
           for (Index q = qd.offset[f]; q < qd.offset[f + 1]; ++q) {
             const Real wq = qd.weights[q];
             const Real mq = rho * ub_gauss[q].dot(s);
-            for (int i = 0; i < dim; ++i) {
-              conv[i] += wq * mq * ub_gauss[q][i];
-              gq[i] += wq * rec->gradient(q, field[i]);
-            }
+            for (int i = 0; i < dim; ++i) conv[i] += wq * mq * ub_gauss[q][i];
           }
           for (int i = 0; i < dim; ++i) {
             Real b =

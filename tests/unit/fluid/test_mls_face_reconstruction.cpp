@@ -14,7 +14,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "../mesh/mesh_test_helpers.hpp"
@@ -181,6 +183,7 @@ TEST_P(MlsFaceReconstructionTest, ReproducesPolynomialsOfDegreeP) {
                                           dirichlet);
     MlsReconstructionOptions opt;
     opt.degree = c.degree;
+    opt.point_gradients = true;
     const MlsFaceReconstruction rec(m, opt, mask);
     EXPECT_TRUE(rec.cell_stats().all_at_requested_degree()) << describe(rec.cell_stats());
     EXPECT_TRUE(rec.gauss_stats().all_at_requested_degree()) << describe(rec.gauss_stats());
@@ -196,6 +199,62 @@ TEST_P(MlsFaceReconstructionTest, ReproducesPolynomialsOfDegreeP) {
     const MaxErr e = reconstruction_error(m, rec, Poly{c.degree + 1});
     EXPECT_GT(e.value, 1e-6) << "degree " << c.degree + 1;
   }
+}
+
+// The default face rows (the point rows summed with the quadrature weights, the solver's form)
+// give the face mean of the point gradients, jump term included: to round-off for any field,
+// and so the exact face mean of the gradient of a polynomial of degree <= p. They hold fewer
+// coefficients than the point rows where a face has several points (they share most of their
+// stencil nodes). Asking a face-row reconstruction for a point gradient is a logic error.
+TEST_P(MlsFaceReconstructionTest, FaceRowsGiveTheMeanOfThePointGradients) {
+  const Case& c = GetParam();
+  const mesh::Mesh m = make_mesh(c.name);
+  std::vector<unsigned char> mask(static_cast<std::size_t>(m.n_boundary_faces()), 0);
+  for (std::size_t k = 0; k < mask.size(); k += 2) mask[k] = 1;
+  MlsReconstructionOptions opt;
+  opt.degree = c.degree;
+  opt.gradient_damping = 4.0 / 3.0;
+  if (c.degree == 2) {  // the solver's p = 2 setting (fluid_solver.cpp)
+    opt.gradient_degree = 3;
+    opt.complete_ties = true;
+  }
+  const MlsFaceReconstruction faces(m, opt, mask);
+  opt.point_gradients = true;
+  const MlsFaceReconstruction points(m, opt, mask);
+  std::printf("%s p = %d: gradient rows hold %ld coefficients per face, %ld per point\n",
+              c.name.c_str(), c.degree, static_cast<long>(faces.gradient_nonzeros()),
+              static_cast<long>(points.gradient_nonzeros()));
+  if (faces.n_gauss() > m.n_faces()) {
+    EXPECT_LT(faces.gradient_nonzeros(), points.gradient_nonzeros());
+  } else {  // one point per face (2D, p = 1): the same rows
+    EXPECT_EQ(faces.gradient_nonzeros(), points.gradient_nonzeros());
+  }
+  EXPECT_THROW(faces.gradient(0, MlsField{}), std::logic_error);
+  MlsField field;
+  field.values.resize(static_cast<std::size_t>(faces.n_columns()));
+  for (std::size_t k = 0; k < field.values.size(); ++k) {
+    field.values[k] = std::sin(1.0 + 0.7 * static_cast<Real>(k));
+  }
+  faces.prepare(field);
+  Real diff = 0.0, scale = 0.0;
+  for (Index f = 0; f < m.n_faces(); ++f) {
+    const Vec3 g = points.face_gradient(f, field);
+    diff = std::max(diff, (faces.face_gradient(f, field) - g).norm());
+    scale = std::max(scale, g.norm());
+  }
+  EXPECT_LT(diff, 1e-13 * scale) << "largest face-mean gradient " << scale;
+  const Poly poly{c.degree};
+  const MlsField exact = field_of(m, faces, poly);
+  const auto& qd = faces.quadrature();
+  Real err = 0.0;
+  for (Index f = 0; f < m.n_faces(); ++f) {
+    Vec3 g = Vec3::Zero();
+    for (Index q = qd.offset[f]; q < qd.offset[f + 1]; ++q) {
+      for (int k = 0; k < m.dim(); ++k) g[k] += qd.weights[q] * poly.eval(qd.points[q], k);
+    }
+    err = std::max(err, (faces.face_gradient(f, exact) - g).norm() / std::max(1.0, g.norm()));
+  }
+  EXPECT_LT(err, 1e-8) << "degree " << c.degree;
 }
 
 INSTANTIATE_TEST_SUITE_P(Meshes, MlsFaceReconstructionTest,
@@ -295,6 +354,7 @@ TEST(MlsFaceReconstruction, QuarticGaussPointGradients) {
       MlsReconstructionOptions opt;
       opt.degree = 3;
       opt.gradient_degree = 4;
+      opt.point_gradients = true;
       const MlsFaceReconstruction rec(m, opt, mask);
       EXPECT_TRUE(rec.gauss_stats().all_at_requested_degree()) << describe(rec.gauss_stats());
       for (int deg = 0; deg <= 5; ++deg) {

@@ -135,6 +135,7 @@ TEST(CavityWallGradient, JumpTermCouplesTheWallCell) {
     MlsReconstructionOptions mo;
     mo.degree = 2;
     mo.gradient_damping = eta;
+    mo.point_gradients = true;
     const MlsFaceReconstruction rec(m, mo, all_dirichlet);
     MlsField field;
     field.values.resize(static_cast<std::size_t>(rec.n_columns()));
@@ -196,7 +197,9 @@ ViscousErrors viscous_errors(Index n, const MlsReconstructionOptions& mo) {
   const double gw[4] = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
                         0.1739274225687269};
   const double h = 1.0 / n;
-  const MlsFaceReconstruction rec(m, mo, all_dirichlet);
+  MlsReconstructionOptions point_mo = mo;
+  point_mo.point_gradients = true;
+  const MlsFaceReconstruction rec(m, point_mo, all_dirichlet);
   MlsField field;
   field.values.resize(static_cast<std::size_t>(rec.n_columns()));
   for (Index c = 0; c < m.n_cells(); ++c) {
