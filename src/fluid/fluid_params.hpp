@@ -51,7 +51,7 @@ struct FluidParams {
   int piso_correctors = 2;           // PISO pressure correctors per step, >= 1
   // Extra p' solves with the deferred non-orthogonal term T_f updated (method.md §2.4), >= 0,
   // or -1 = auto: 1 when the mesh's max non-orthogonality exceeds kAutoNonOrthogonalThresholdDeg,
-  // else 0 (effective_non_orthogonal_correctors; 0 with a porous jump, fluid_solver.cpp).
+  // else 0 (effective_non_orthogonal_correctors).
   // Without it steady SIMPLE diverges on split-square triangles (26.6 deg) from 32x16 cells on
   // (docs/validation/fluid.md, Poiseuille on split triangles).
   int non_orthogonal_correctors = -1;

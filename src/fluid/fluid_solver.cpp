@@ -276,6 +276,14 @@ void FluidSolver::update_velocity_gradients() {
   }
 }
 
+const std::vector<Real>& FluidSolver::p_prime_jumps(std::span<const Real> flux) {
+  // The corrected flux makes p + p' jump by J_lin(F) at the zone, so p' jumps by J_lin - jump_
+  // and grad p + grad p' sees J_lin.
+  porous_jump_->linearised_jumps(state_.flux, flux, jump_work_);
+  for (std::size_t k = 0; k < jump_work_.size(); ++k) jump_work_[k] -= jump_[k];
+  return jump_work_;
+}
+
 void FluidSolver::update_pressure_gradient() {
   grad_p_op_->apply(state_.p, state_.boundary.pressure, state_.grad_p);
   // The stencil entries across the zone carry p -+ J, J the jump the field p holds (jump_,
@@ -359,29 +367,26 @@ void FluidSolver::correct(Real alpha_p, IterationReport& report) {
                      state_.time + momentum_.time.dt, prediction_.flux);
   }
   if (porous_jump_) porous_jump_->apply_to_prediction(geom_, state_.flux, prediction_);
-  // Auto correctors stay off with a porous jump: the deferred T_f term takes the cell gradients
-  // of p', which do not see the p' jump at the zone (added below), and the plug flow through a
-  // Darcy jump on split triangles then diverges (docs/validation/fluid.md, triangle Poiseuille).
-  const int non_orth =
-      porous_jump_ && params_.non_orthogonal_correctors < 0
-          ? 0
-          : effective_non_orthogonal_correctors(params_, geom_.max_non_orthogonality);
-  const PressureInputs in{
+  const int non_orth = effective_non_orthogonal_correctors(params_, geom_.max_non_orthogonality);
+  PressureInputs in{
       m, geom_, pattern_, state_.boundary, *grad_p_op_, bcs_.pressure_is_floating(), non_orth};
+  if (porous_jump_) {
+    // The stencil entries of grad p' across the zone carry the p' jump that the flux implies
+    // (the non-orthogonal T_f term needs it too: without it the plug flow through a Darcy jump
+    // on split triangles diverged).
+    in.complete_gradient = [this](std::span<const Real> flux, std::span<Vec3> grad) {
+      porous_jump_->add_to_gradient(p_prime_jumps(flux), grad);
+    };
+  }
   const PressureReport pr = correct_pressure(in, prediction_, *pressure_solver_, pressure_matrix_,
                                              p_prime_, grad_p_prime_);
   report.continuity = std::max(report.continuity, pr.continuity);
   report.mass_imbalance = pr.mass_imbalance;
   report.pressure_iterations += pr.iterations;
   report.linear_solvers_converged = report.linear_solvers_converged && pr.converged;
-  if (porous_jump_) {
-    // The corrected flux makes p + p' jump by J_lin(F) at the zone, so p' jumps by
-    // J_lin - jump_: grad p + grad p' sees J_lin, p + alpha_p p' holds jump_ + alpha_p (J_lin -
-    // jump_). state_.flux is still the previous iterate (the linearisation point).
-    porous_jump_->linearised_jumps(state_.flux, prediction_.flux, jump_work_);
-    for (std::size_t k = 0; k < jump_work_.size(); ++k) jump_work_[k] -= jump_[k];
-    porous_jump_->add_to_gradient(jump_work_, grad_p_prime_);
-    for (std::size_t k = 0; k < jump_work_.size(); ++k) jump_[k] += alpha_p * jump_work_[k];
+  if (porous_jump_) {  // p + alpha_p p' holds jump_ + alpha_p (J_lin - jump_)
+    const std::vector<Real>& dj = p_prime_jumps(prediction_.flux);
+    for (std::size_t k = 0; k < dj.size(); ++k) jump_[k] += alpha_p * dj[k];
   }
   state_.flux = prediction_.flux;
   // u = HbyA - (V/a~_i) grad(p + p'); p += alpha_p p'.

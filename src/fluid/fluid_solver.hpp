@@ -136,6 +136,9 @@ class FluidSolver {
   Real first_residual_ = 0.0;
   std::unique_ptr<PorousJump> porous_jump_;  // null: no zone
   std::vector<Real> jump_, jump_work_;       // the jumps the field p holds; work array
+  // The jumps of p' at the zone that the corrected flux implies, J_lin(flux) - jump_ (in
+  // jump_work_; state_.flux is the linearisation point).
+  const std::vector<Real>& p_prime_jumps(std::span<const Real> flux);
 };
 
 }  // namespace frazil::fluid

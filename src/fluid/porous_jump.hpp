@@ -52,7 +52,9 @@
 //    J + alpha_p (J_lin - J). Using J(F) for grad p while p lags by (1 - alpha_p) left a step of
 //    that size in the corrected field: spurious gradients next to the zone and, with the
 //    inertial part, divergence. The non-orthogonal deferred term inside the p' solve
-//    (pressure_corrector.cpp) uses the plain grad p' (zero on orthogonal meshes).
+//    (pressure_corrector.cpp) takes grad p' with the same correction, from the flux of that
+//    corrector pass (PressureInputs::complete_gradient): with the plain grad p', the plug flow
+//    through a Darcy jump on split triangles diverged (NaN by iteration ~50).
 //
 // Verification: tests/verification/fluid/test_porous_jump.cpp (plug flow on quads and
 // triangles: dp = R U and with the inertial part, flat pressure on both sides; Poiseuille

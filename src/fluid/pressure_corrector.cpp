@@ -17,6 +17,23 @@ Real mass_imbalance(const mesh::Mesh& mesh, const std::vector<Real>& flux) {
   return total > 0.0 ? sum / total : sum;
 }
 
+namespace {
+
+// F_f = F*_f - a_f (p'_N - p'_P) + F^T_f into out (p' = 0 beyond boundary faces).
+const std::vector<Real>& corrected_fluxes(const mesh::Mesh& mesh, const FaceFluxPrediction& pred,
+                                          const ScalarField& pp, const std::vector<Real>& nonorth,
+                                          std::vector<Real>& out) {
+  const Index ni = mesh.n_internal_faces();
+  out.resize(static_cast<std::size_t>(mesh.n_faces()));
+  for (Index f = 0; f < mesh.n_faces(); ++f) {
+    const Real pn = f < ni ? pp[mesh.neighbour(f)] : 0.0;
+    out[f] = pred.flux[f] - pred.p_coeff[f] * (pn - pp[mesh.owner(f)]) + nonorth[f];
+  }
+  return out;
+}
+
+}  // namespace
+
 PressureReport correct_pressure(const PressureInputs& in, FaceFluxPrediction& pred,
                                 linalg::LinearSolver& solver, linalg::CsrMatrix& m, ScalarField& pp,
                                 GradientField& gpp) {
@@ -43,6 +60,7 @@ PressureReport correct_pressure(const PressureInputs& in, FaceFluxPrediction& pr
   pp.assign(n, 0.0);
   gpp.assign(n, Vec3::Zero());
   std::vector<Real> nonorth(static_cast<std::size_t>(mesh.n_faces()), 0.0);
+  std::vector<Real> flux;  // work array of corrected_fluxes
   std::vector<Real> rhs(n);
   const std::vector<Real> zero_boundary(static_cast<std::size_t>(mesh.n_boundary_faces()), 0.0);
   for (int corr = 0; corr <= in.non_orthogonal_correctors; ++corr) {
@@ -67,6 +85,9 @@ PressureReport correct_pressure(const PressureInputs& in, FaceFluxPrediction& pr
     report.converged = report.converged && r.converged;
     if (corr < in.non_orthogonal_correctors) {
       in.grad_p_prime.apply(pp, zero_boundary, gpp);
+      if (in.complete_gradient) {
+        in.complete_gradient(corrected_fluxes(mesh, pred, pp, nonorth, flux), gpp);
+      }
       for (Index f = 0; f < mesh.n_faces(); ++f) {
         const Index P = mesh.owner(f);
         const Real rho_d = pred.p_coeff[f] / in.geom.coeff[f];  // rho D_f (0 where p' is free)
@@ -80,12 +101,9 @@ PressureReport correct_pressure(const PressureInputs& in, FaceFluxPrediction& pr
       }
     }
   }
-  for (Index f = 0; f < mesh.n_faces(); ++f) {
-    const Index P = mesh.owner(f);
-    const Real pn = f < ni ? pp[mesh.neighbour(f)] : 0.0;
-    pred.flux[f] += -pred.p_coeff[f] * (pn - pp[P]) + nonorth[f];
-  }
+  pred.flux = corrected_fluxes(mesh, pred, pp, nonorth, flux);
   in.grad_p_prime.apply(pp, zero_boundary, gpp);
+  if (in.complete_gradient) in.complete_gradient(pred.flux, gpp);
   report.mass_imbalance = mass_imbalance(mesh, pred.flux);
   return report;
 }

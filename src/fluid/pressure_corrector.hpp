@@ -6,14 +6,16 @@
 // with p' = 0 on fixed-pressure faces and zero normal gradient elsewhere, then
 //   F_f = F*_f - rho D_f |S|^2/(d.S) (p'_N - p'_P) + F^T_f,
 // where F^T_f = -rho D_f (grad p')_f . T_f is the deferred non-orthogonal part from the previous
-// p' solve (non_orthogonal_correctors extra solves). The corrected F is divergence-free to the
-// linear-solver tolerance. Closed domains (no fixed pressure): the right-hand side is made to
-// sum to zero, the singular consistent system is solved as it is (CG works in the range of the
-// operator) and the constant is removed afterwards (p'_0 = 0). Pinning cell 0 instead (doubling
-// its diagonal) adds an eigenvalue ~ a_00/n_cells, far below the smallest non-zero one of the
-// Neumann operator: it took 1.75 times the CG iterations on the 64^2 cavity (110 vs 63 per
-// solve at rel_tolerance 1e-2, docs/validation/fluid.md cavity section).
+// p' solve (non_orthogonal_correctors extra solves; grad p' completed by complete_gradient). The
+// corrected F is divergence-free to the linear-solver tolerance. Closed domains (no fixed
+// pressure): the right-hand side is made to sum to zero, the singular consistent system is solved
+// as it is (CG works in the range of the operator) and the constant is removed afterwards (p'_0 =
+// 0). Pinning cell 0 instead (doubling its diagonal) adds an eigenvalue ~ a_00/n_cells, far below
+// the smallest non-zero one of the Neumann operator: it took 1.75 times the CG iterations on the
+// 64^2 cavity (110 vs 63 per solve at rel_tolerance 1e-2, docs/validation/fluid.md cavity section).
 
+#include <functional>
+#include <span>
 #include <vector>
 
 #include "fluid/fluid_state.hpp"
@@ -41,6 +43,10 @@ struct PressureInputs {
   const GradientOperator& grad_p_prime;  // Dirichlet faces = fixed-pressure faces
   bool floating;                         // closed domain
   int non_orthogonal_correctors;
+  // Optional: adds to grad p' what grad_p_prime cannot see, given the face fluxes that p'
+  // implies (the p' jump at a porous jump zone, porous_jump.hpp). Called after every p' gradient:
+  // inside the non-orthogonal correctors (their T_f term) and for the returned gradient.
+  std::function<void(std::span<const Real> flux, std::span<Vec3> grad)> complete_gradient{};
 };
 
 // Corrects pred.flux in place into the divergence-free flux; returns p' and its gradient.

@@ -6,7 +6,8 @@
 //     everywhere, p = J upstream and p = 0 downstream (no viscous loss in plug flow), so the
 //     inlet-to-outlet drop is J and both sides are flat; gates: dp to 1 % (the gate),
 //     cell pressures within 0.1 % of J of their side's constant, velocity within 0.1 % of U.
-//     On quads and on split triangles, Darcy only and with the inertial part.
+//     On quads and on split triangles (with the automatic non-orthogonal corrector), Darcy only
+//     and with the inertial part.
 // (b) Poiseuille channel (no-slip walls, parabolic inlet, Re = rho U H / mu = 0.01: Stokes flow)
 //     with a Darcy medium of R = mu t/K. The jump integrated over the section is R Q (exact for
 //     any profile: int u_n dy = Q). Lorentz's reciprocal theorem against plain Poiseuille flow
@@ -30,6 +31,7 @@
 
 #include "core/error.hpp"
 #include "fluid/fluid_solver.hpp"
+#include "fluid/fv_geometry.hpp"
 #include "porous_channel.hpp"
 
 namespace frazil::fluid {
@@ -45,7 +47,12 @@ PlugResult plug_flow(bool triangles, double c2) {
   const double L = 1.0, H = 0.2, U = 0.01, mu = 1e-3, rho = 1000.0;
   const double K = 1e-8, t = 1e-3;
   const mesh::Mesh m = mesh::make_channel_2d({L, H, 40, 8, 1.0, triangles, 0.5});
-  FluidSolver s(m, tight_params(rho, mu, 1e-10, 1e-10), plug_flow_bcs(m, U));
+  const FluidParams prm = tight_params(rho, mu, 1e-10, 1e-10);
+  // Split triangles (26.6 deg) get the automatic non-orthogonal corrector, whose T_f term takes
+  // the p' gradient with the zone's p' jump (without the jump, the Darcy case diverged).
+  EXPECT_EQ(effective_non_orthogonal_correctors(prm, build_fv_geometry(m).max_non_orthogonality),
+            triangles ? 1 : 0);
+  FluidSolver s(m, prm, plug_flow_bcs(m, U));
   s.set_porous_jump(m.find_zone("filter")->faces, {K, t, c2});
   const StepReport r = s.solve_steady();
   const double J = mu * t / K * U + 0.5 * c2 * rho * t * U * U;
