@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 
+#include "../mesh/mesh_test_helpers.hpp"
 #include "fluid/fv_geometry.hpp"
 #include "fluid/gradient.hpp"
 #include "fluid/tet_face_mean.hpp"
@@ -53,12 +54,13 @@ struct KuhnBox {
   std::vector<Real> cells, bnd;
 };
 
-KuhnBox kuhn_box(Index n) {
-  KuhnBox s{
-      mesh::make_box_3d({Vec3(-0.4, 0.1, 0.0), Vec3(0.8, 1.0, 1.3), n, n, n, true, std::nullopt}),
-      {},
-      {},
-      {}};
+// jitter > 0: interior points moved by up to jitter in each direction (seeded), so the tets are
+// no longer the six Kuhn shapes.
+KuhnBox kuhn_box(Index n, Real jitter = 0.0) {
+  mesh::Mesh box =
+      mesh::make_box_3d({Vec3(-0.4, 0.1, 0.0), Vec3(0.8, 1.0, 1.3), n, n, n, true, std::nullopt});
+  if (jitter > 0.0) box = mesh::testing::jittered(box, jitter, 11);
+  KuhnBox s{std::move(box), {}, {}, {}};
   s.geom = build_fv_geometry(s.mesh);
   const mesh::Mesh& m = s.mesh;
   for (Index c = 0; c < m.n_cells(); ++c) s.cells.push_back(tet_average(m, c));
@@ -68,27 +70,32 @@ KuhnBox kuhn_box(Index n) {
   return s;
 }
 
+// The Kuhn box and a jittered one (interior points moved by up to 0.06, h = 0.3-0.33).
+constexpr Real kJitter = 0.06;
+
 TEST(TetFaceMean, HessianExactForQuadraticCellAverages) {
-  const KuhnBox s = kuhn_box(4);
-  const mesh::Mesh& m = s.mesh;
-  const LeastSquaresGradient ls(m, std::vector<unsigned char>(m.n_boundary_faces(), 1));
-  const TetFaceMean fm(m, s.geom, ls);
-  ASSERT_FALSE(fm.empty());
-  EXPECT_EQ(static_cast<Index>(fm.faces().size()), m.n_internal_faces());
-  std::vector<Mat3> hess(static_cast<std::size_t>(m.n_cells()));
-  std::vector<Vec3> grad(static_cast<std::size_t>(m.n_cells()));
-  fm.fit(s.cells, s.bnd, grad, hess);
-  for (Index c = 0; c < m.n_cells(); ++c) {
-    EXPECT_LT((hess[c] - kH).norm(), 1e-9) << c;
-    EXPECT_LT((grad[c] - (kG + kH * m.cell_centroid(c))).norm(), 1e-10) << c;
+  for (const Real jitter : {0.0, kJitter}) {
+    const KuhnBox s = kuhn_box(4, jitter);
+    const mesh::Mesh& m = s.mesh;
+    const LeastSquaresGradient ls(m, std::vector<unsigned char>(m.n_boundary_faces(), 1));
+    const TetFaceMean fm(m, s.geom, ls);
+    ASSERT_FALSE(fm.empty());
+    EXPECT_EQ(static_cast<Index>(fm.faces().size()), m.n_internal_faces());
+    std::vector<Mat3> hess(static_cast<std::size_t>(m.n_cells()));
+    std::vector<Vec3> grad(static_cast<std::size_t>(m.n_cells()));
+    fm.fit(s.cells, s.bnd, grad, hess);
+    for (Index c = 0; c < m.n_cells(); ++c) {
+      EXPECT_LT((hess[c] - kH).norm(), 1e-9) << c;
+      EXPECT_LT((grad[c] - (kG + kH * m.cell_centroid(c))).norm(), 1e-10) << c;
+    }
+    // Point values at the centroids instead of cell averages: the fit is then off by O(1).
+    std::vector<Real> points;
+    for (Index c = 0; c < m.n_cells(); ++c) points.push_back(quadratic(m.cell_centroid(c)));
+    fm.fit(points, s.bnd, grad, hess);
+    Real worst = 0.0;
+    for (Index c = 0; c < m.n_cells(); ++c) worst = std::max(worst, (hess[c] - kH).norm());
+    EXPECT_GT(worst, 0.05);
   }
-  // Point values at the centroids instead of cell averages: the fit is then off by O(1).
-  std::vector<Real> points;
-  for (Index c = 0; c < m.n_cells(); ++c) points.push_back(quadratic(m.cell_centroid(c)));
-  fm.fit(points, s.bnd, grad, hess);
-  Real worst = 0.0;
-  for (Index c = 0; c < m.n_cells(); ++c) worst = std::max(worst, (hess[c] - kH).norm());
-  EXPECT_GT(worst, 0.05);
 }
 
 // The corrections set up on the box and fitted to its cell averages (Dirichlet walls).
@@ -108,28 +115,30 @@ FittedBox fit_box(const KuhnBox& s) {
 }
 
 TEST(TetFaceMean, CorrectedInterpolationGivesFaceMeanOffset) {
-  const KuhnBox s = kuhn_box(3);
-  const mesh::Mesh& m = s.mesh;
-  const FittedBox fit = fit_box(s);
-  const TetFaceMean& fm = fit.face_mean;
-  const std::vector<Vec3>& grad = fit.grad;
-  const std::vector<Mat3>& hess = fit.hess;
-  // grad_ls = 0: du is then the whole correction (skewness, Hermite, face mean) with the fitted
-  // gradients, and the corrected linear interpolation of the cell averages is the face mean.
-  const std::vector<Vec3> zero(static_cast<std::size_t>(m.n_cells()), Vec3::Zero());
-  std::vector<Vec3> du(static_cast<std::size_t>(m.n_internal_faces()), Vec3::Zero());
-  fm.add_face_terms(1, zero, grad, hess, du);
-  Real worst_plain = 0.0;
-  for (Index f = 0; f < m.n_internal_faces(); ++f) {
-    const Index P = m.owner(f), N = m.neighbour(f);
-    const Real w = s.geom.weight[f];
-    const Real plain = w * s.cells[P] + (1.0 - w) * s.cells[N];
-    const Real mean = face_mean(m, f, quadratic);
-    EXPECT_NEAR(plain + du[f][1], mean, 1e-12) << f;
-    EXPECT_EQ(du[f][0], 0.0);
-    worst_plain = std::max(worst_plain, std::abs(plain - mean));
+  for (const Real jitter : {0.0, kJitter}) {
+    const KuhnBox s = kuhn_box(3, jitter);
+    const mesh::Mesh& m = s.mesh;
+    const FittedBox fit = fit_box(s);
+    const TetFaceMean& fm = fit.face_mean;
+    const std::vector<Vec3>& grad = fit.grad;
+    const std::vector<Mat3>& hess = fit.hess;
+    // grad_ls = 0: du is then the whole correction (skewness, Hermite, face mean) with the fitted
+    // gradients, and the corrected linear interpolation of the cell averages is the face mean.
+    const std::vector<Vec3> zero(static_cast<std::size_t>(m.n_cells()), Vec3::Zero());
+    std::vector<Vec3> du(static_cast<std::size_t>(m.n_internal_faces()), Vec3::Zero());
+    fm.add_face_terms(1, zero, grad, hess, du);
+    Real worst_plain = 0.0;
+    for (Index f = 0; f < m.n_internal_faces(); ++f) {
+      const Index P = m.owner(f), N = m.neighbour(f);
+      const Real w = s.geom.weight[f];
+      const Real plain = w * s.cells[P] + (1.0 - w) * s.cells[N];
+      const Real mean = face_mean(m, f, quadratic);
+      EXPECT_NEAR(plain + du[f][1], mean, 1e-12) << f;
+      EXPECT_EQ(du[f][0], 0.0);
+      worst_plain = std::max(worst_plain, std::abs(plain - mean));
+    }
+    EXPECT_GT(worst_plain, 1e-3);  // the correction is not trivially zero
   }
-  EXPECT_GT(worst_plain, 1e-3);  // the correction is not trivially zero
 }
 
 // The viscous counterpart: with grad_ls = 0 the order-1 face gradient flux is coeff (u_N - u_P)
@@ -137,28 +146,30 @@ TEST(TetFaceMean, CorrectedInterpolationGivesFaceMeanOffset) {
 // (grad_ls^T S = 0 here) must become S_1 grad u_1(x_f) in every component for the field in
 // component 1.
 TEST(TetFaceMean, ViscousCorrectionGivesCentroidGradientFlux) {
-  const KuhnBox s = kuhn_box(3);
-  const mesh::Mesh& m = s.mesh;
-  const FittedBox fit = fit_box(s);
-  const TetFaceMean& fm = fit.face_mean;
-  const std::vector<Vec3>& grad = fit.grad;
-  const std::vector<Mat3>& hess = fit.hess;
-  const std::vector<Vec3> zero(static_cast<std::size_t>(m.n_cells()), Vec3::Zero());
-  for (const bool transpose : {false, true}) {
-    std::vector<Vec3> dv(static_cast<std::size_t>(m.n_internal_faces()), Vec3::Zero());
-    fm.add_viscous_terms(1, zero, grad, hess, transpose, dv);
-    Real worst_plain = 0.0;
-    for (Index f = 0; f < m.n_internal_faces(); ++f) {
-      const Vec3& S = m.face_area_vector(f);
-      const Vec3 gf = kG + kH * m.face_centroid(f);  // grad u(x_f)
-      const Real plain = s.geom.coeff[f] * (s.cells[m.neighbour(f)] - s.cells[m.owner(f)]);
-      const Vec3 tr = transpose ? Vec3(S[1] * gf) : Vec3::Zero();
-      EXPECT_NEAR(plain + dv[f][1], gf.dot(S) + tr[1], 1e-12) << f;
-      EXPECT_NEAR(dv[f][0], tr[0], 1e-12) << f;
-      EXPECT_NEAR(dv[f][2], tr[2], 1e-12) << f;
-      worst_plain = std::max(worst_plain, std::abs(plain - gf.dot(S)));
+  for (const Real jitter : {0.0, kJitter}) {
+    const KuhnBox s = kuhn_box(3, jitter);
+    const mesh::Mesh& m = s.mesh;
+    const FittedBox fit = fit_box(s);
+    const TetFaceMean& fm = fit.face_mean;
+    const std::vector<Vec3>& grad = fit.grad;
+    const std::vector<Mat3>& hess = fit.hess;
+    const std::vector<Vec3> zero(static_cast<std::size_t>(m.n_cells()), Vec3::Zero());
+    for (const bool transpose : {false, true}) {
+      std::vector<Vec3> dv(static_cast<std::size_t>(m.n_internal_faces()), Vec3::Zero());
+      fm.add_viscous_terms(1, zero, grad, hess, transpose, dv);
+      Real worst_plain = 0.0;
+      for (Index f = 0; f < m.n_internal_faces(); ++f) {
+        const Vec3& S = m.face_area_vector(f);
+        const Vec3 gf = kG + kH * m.face_centroid(f);  // grad u(x_f)
+        const Real plain = s.geom.coeff[f] * (s.cells[m.neighbour(f)] - s.cells[m.owner(f)]);
+        const Vec3 tr = transpose ? Vec3(S[1] * gf) : Vec3::Zero();
+        EXPECT_NEAR(plain + dv[f][1], gf.dot(S) + tr[1], 1e-12) << f;
+        EXPECT_NEAR(dv[f][0], tr[0], 1e-12) << f;
+        EXPECT_NEAR(dv[f][2], tr[2], 1e-12) << f;
+        worst_plain = std::max(worst_plain, std::abs(plain - gf.dot(S)));
+      }
+      EXPECT_GT(worst_plain, 1e-3);  // the two-point flux alone is not the centroid flux
     }
-    EXPECT_GT(worst_plain, 1e-3);  // the two-point flux alone is not the centroid flux
   }
 }
 
