@@ -388,30 +388,52 @@ mls::MlsStats MlsFaceReconstruction::build_side(
   return stats;
 }
 
-void MlsFaceReconstruction::derivatives_of(const Side& sd, std::span<const Real> values,
-                                           std::vector<Real>& out) const {
+void MlsFaceReconstruction::derivatives_of(const Side& sd, std::span<MlsField> fields,
+                                           bool high) const {
   const int nd = sd.n_deriv;
-  out.assign(static_cast<std::size_t>(n_cells_) * nd, 0.0);
+  const std::size_t nf = fields.size();
+  std::array<const Real*, kMaxFields> values{};
+  std::array<Real*, kMaxFields> out{};
+  for (std::size_t i = 0; i < nf; ++i) {
+    std::vector<Real>& d = high ? fields[i].high_derivatives : fields[i].derivatives;
+    d.assign(static_cast<std::size_t>(n_cells_) * nd, 0.0);
+    values[i] = fields[i].values.data();
+    out[i] = d.data();
+  }
   for (Index c = 0; c < n_cells_; ++c) {
-    Real* d = out.data() + static_cast<std::size_t>(c) * nd;
+    const std::size_t row = static_cast<std::size_t>(c) * nd;
     for (Index nz = sd.offset[c]; nz < sd.offset[c + 1]; ++nz) {
-      const Real v = values[sd.column[nz]];
       const Real* a = sd.coeff.data() + static_cast<std::size_t>(nz) * nd;
-      for (int k = 0; k < nd; ++k) d[k] += a[k] * v;
+      const Index col = sd.column[nz];
+      for (std::size_t i = 0; i < nf; ++i) {
+        const Real v = values[i][col];
+        Real* d = out[i] + row;
+        for (int k = 0; k < nd; ++k) d[k] += a[k] * v;
+      }
     }
   }
 }
 
 void MlsFaceReconstruction::prepare(MlsField& field) const {
-  if (static_cast<Index>(field.values.size()) != n_columns()) {
-    throw InputError("fluid MLS reconstruction: field has " + std::to_string(field.values.size()) +
-                     " values for " + std::to_string(n_columns()) + " columns");
+  prepare(std::span(&field, 1));
+}
+
+void MlsFaceReconstruction::prepare(std::span<MlsField> fields) const {
+  if (fields.size() > kMaxFields) {
+    throw std::logic_error("fluid MLS reconstruction: more than 3 fields prepared at once");
   }
-  derivatives_of(low_, field.values, field.derivatives);
+  for (const MlsField& field : fields) {
+    if (static_cast<Index>(field.values.size()) != n_columns()) {
+      throw InputError("fluid MLS reconstruction: field has " +
+                       std::to_string(field.values.size()) + " values for " +
+                       std::to_string(n_columns()) + " columns");
+    }
+  }
+  derivatives_of(low_, fields, false);
   if (jump_high_) {
-    derivatives_of(high_, field.values, field.high_derivatives);
+    derivatives_of(high_, fields, true);
   } else {
-    field.high_derivatives.clear();
+    for (MlsField& field : fields) field.high_derivatives.clear();
   }
 }
 
@@ -423,18 +445,38 @@ Vec3 MlsFaceReconstruction::jump_gradient(Index q, const MlsField& field) const 
 }
 
 Vec3 MlsFaceReconstruction::face_gradient(Index f, const MlsField& field) const {
-  Vec3 g = Vec3::Zero();
-  if (options_.point_gradients) {
-    for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
-      g += quad_.weights[q] * gradient(q, field);
-    }
-    return g;
-  }
-  g = row_gradient(f, field.values);
-  for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
-    g += quad_.weights[q] * jump_gradient(q, field);
-  }
+  Vec3 g;
+  face_gradients(f, std::span(&field, 1), std::span(&g, 1));
   return g;
+}
+
+void MlsFaceReconstruction::face_gradients(Index f, std::span<const MlsField> fields,
+                                           std::span<Vec3> out) const {
+  const std::size_t nf = fields.size();
+  if (options_.point_gradients) {
+    for (std::size_t i = 0; i < nf; ++i) {
+      out[i] = Vec3::Zero();
+      for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
+        out[i] += quad_.weights[q] * gradient(q, fields[i]);
+      }
+    }
+    return;
+  }
+  // One pass over the face row for all fields (the row is read once), then the jump terms.
+  for (std::size_t i = 0; i < nf; ++i) out[i] = Vec3::Zero();
+  for (Index nz = grad_offset_[f]; nz < grad_offset_[f + 1]; ++nz) {
+    const Real* c = grad_coeff_.data() + static_cast<std::size_t>(nz) * dim_;
+    const Index col = grad_column_[nz];
+    for (std::size_t i = 0; i < nf; ++i) {
+      const Real v = fields[i].values[col];
+      for (int k = 0; k < dim_; ++k) out[i][k] += c[k] * v;
+    }
+  }
+  for (std::size_t i = 0; i < nf; ++i) {
+    for (Index q = quad_.offset[f]; q < quad_.offset[f + 1]; ++q) {
+      out[i] += quad_.weights[q] * jump_gradient(q, fields[i]);
+    }
+  }
 }
 
 Vec3 MlsFaceReconstruction::gradient(Index q, const MlsField& field) const {

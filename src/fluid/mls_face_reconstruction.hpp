@@ -134,8 +134,12 @@ class MlsFaceReconstruction {
   const Vec3& extra_point(Index e) const { return extra_points_[e]; }
 
   // Computes field.derivatives (and high_derivatives) from field.values (size n_columns(),
-  // else InputError). The evaluations below need a prepared field.
+  // else InputError). The evaluations below need a prepared field. The span form prepares up
+  // to kMaxFields fields (the velocity components) in one pass, reading the rows once; the
+  // results are those of one call per field, to the bit.
+  static constexpr std::size_t kMaxFields = 3;
   void prepare(MlsField& field) const;
+  void prepare(std::span<MlsField> fields) const;
 
   Real value_left(Index q, const MlsField& field) const {
     return side_value(low_, 2 * q, field.values, field.derivatives);
@@ -157,6 +161,8 @@ class MlsFaceReconstruction {
   // Face mean of the damped gradient (see above), sum_G w_G (grad u)_G over the Gauss points of
   // face f (weights summing to 1). Not with values_only.
   Vec3 face_gradient(Index f, const MlsField& field) const;
+  // out[i] = face_gradient(f, fields[i]) (to the bit), the face row read once.
+  void face_gradients(Index f, std::span<const MlsField> fields, std::span<Vec3> out) const;
   // Damped gradient at Gauss point q; mls_gradient: the MLS part alone (field.values only).
   // Only with point_gradients (else std::logic_error).
   Vec3 gradient(Index q, const MlsField& field) const;
@@ -199,7 +205,8 @@ class MlsFaceReconstruction {
                            const mls::OperatorOptions& oo, std::span<const std::uint8_t> near,
                            std::span<const Real> node_moments, const std::vector<Real>& moments,
                            Side& sd) const;
-  void derivatives_of(const Side& sd, std::span<const Real> values, std::vector<Real>& out) const;
+  // The centroid derivatives of sd for every field (into high_derivatives if high).
+  void derivatives_of(const Side& sd, std::span<MlsField> fields, bool high) const;
 
   MlsReconstructionOptions options_;
   Index n_cells_ = 0;

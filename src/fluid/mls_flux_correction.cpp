@@ -72,8 +72,8 @@ void MlsFluxCorrection::correct(const mesh::Mesh& mesh, const FvGeometry& geom, 
     v.assign(u[i].begin(), u[i].end());
     v.resize(static_cast<std::size_t>(rec.n_columns()));
     for (Index e = 0; e < rec.n_extra(); ++e) v[nc + e] = ub[rec.extra_gauss(e)][i];
-    rec.prepare(field[i]);
   }
+  rec.prepare(std::span(field.data(), static_cast<std::size_t>(dim)));
   for (Index f = 0; f < ni; ++f) {
     const Index P = mesh.owner(f), N = mesh.neighbour(f);
     const Real w = geom.weight[f];

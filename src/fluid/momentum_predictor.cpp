@@ -56,9 +56,10 @@ void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
       v.assign(st.u[i].begin(), st.u[i].end());
       v.resize(static_cast<std::size_t>(rec->n_columns()));
       for (Index e = 0; e < rec->n_extra(); ++e) v[nc + e] = ub_gauss[rec->extra_gauss(e)][i];
-      rec->prepare(field[i]);
     }
+    rec->prepare(std::span(field.data(), static_cast<std::size_t>(dim)));
   }
+  const std::span<const MlsField> fields(field.data(), static_cast<std::size_t>(dim));
 
   std::vector<std::array<Real, 3>> uL, uR;  // per Gauss point of one face (p >= 2)
   std::vector<Real> un;
@@ -84,7 +85,7 @@ void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
       uR.assign(static_cast<std::size_t>(nq), {0.0, 0.0, 0.0});
       un.assign(static_cast<std::size_t>(nq), 0.0);
       std::array<Vec3, 3> gq{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
-      for (int i = 0; i < dim; ++i) gq[i] = rec->face_gradient(f, field[i]);
+      rec->face_gradients(f, fields, gq);
       Real un_mean = 0.0;
       for (Index k = 0; k < nq; ++k) {
         const Index q = q0 + k;
@@ -156,7 +157,7 @@ void assemble_momentum(const MomentumInputs& in, MomentumSystem& sys) {
           const auto& qd = rec->quadrature();
           std::array<Real, 3> conv{0.0, 0.0, 0.0};
           std::array<Vec3, 3> gq{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
-          for (int i = 0; i < dim; ++i) gq[i] = rec->face_gradient(f, field[i]);
+          rec->face_gradients(f, fields, gq);
           for (Index q = qd.offset[f]; q < qd.offset[f + 1]; ++q) {
             const Real wq = qd.weights[q];
             const Real mq = rho * ub_gauss[q].dot(s);

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -255,6 +256,45 @@ TEST_P(MlsFaceReconstructionTest, FaceRowsGiveTheMeanOfThePointGradients) {
     err = std::max(err, (faces.face_gradient(f, exact) - g).norm() / std::max(1.0, g.norm()));
   }
   EXPECT_LT(err, 1e-8) << "degree " << c.degree;
+}
+
+// Three fields prepared in one pass over the rows, and their face gradients from one pass over
+// the face row, are those of one call per field, to the bit (the solver's velocity components;
+// p = 2 with the jump rows and the cubic gradients).
+TEST_P(MlsFaceReconstructionTest, FieldsPreparedTogetherAreThoseOfOneCallEach) {
+  const Case& c = GetParam();
+  const mesh::Mesh m = make_mesh(c.name);
+  std::vector<unsigned char> mask(static_cast<std::size_t>(m.n_boundary_faces()), 0);
+  for (std::size_t k = 0; k < mask.size(); k += 2) mask[k] = 1;
+  MlsReconstructionOptions opt;
+  opt.degree = c.degree;
+  opt.gradient_damping = 4.0 / 3.0;
+  if (c.degree == 2) {
+    opt.gradient_degree = 3;
+    opt.complete_ties = true;
+  }
+  const MlsFaceReconstruction rec(m, opt, mask);
+  std::array<MlsField, 3> together, single;
+  for (int i = 0; i < 3; ++i) {
+    together[i].values.resize(static_cast<std::size_t>(rec.n_columns()));
+    for (std::size_t k = 0; k < together[i].values.size(); ++k) {
+      together[i].values[k] = std::sin(1.0 + 0.7 * static_cast<Real>(k) + 2.1 * i);
+    }
+    single[i].values = together[i].values;
+    rec.prepare(single[i]);
+  }
+  rec.prepare(together);
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_EQ(together[i].derivatives, single[i].derivatives) << i;
+    ASSERT_EQ(together[i].high_derivatives, single[i].high_derivatives) << i;
+  }
+  std::array<Vec3, 3> g;
+  for (Index f = 0; f < m.n_faces(); ++f) {
+    rec.face_gradients(f, together, g);
+    for (int i = 0; i < 3; ++i) ASSERT_EQ(g[i], rec.face_gradient(f, single[i])) << f << " " << i;
+  }
+  std::array<MlsField, 4> too_many;
+  EXPECT_THROW(rec.prepare(too_many), std::logic_error);
 }
 
 INSTANTIATE_TEST_SUITE_P(Meshes, MlsFaceReconstructionTest,
