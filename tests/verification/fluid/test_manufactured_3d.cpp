@@ -35,6 +35,7 @@
 #include <tuple>
 
 #include "../../unit/fluid/convergence_fit.hpp"
+#include "../../unit/mesh/mesh_test_helpers.hpp"
 #include "ethier_steinman.hpp"
 #include "fluid/fluid_solver.hpp"
 
@@ -64,10 +65,12 @@ Vec3 exact_pressure_gradient(const EthierSteinman& es, const Vec3& x) {
   return g;
 }
 
-Errors run(Index n, bool tets, int order) {
+// jitter > 0 (tets only): interior points moved by up to jitter x the spacing 2/n in each
+// direction (fixed seed), so the tets are no longer the six Kuhn shapes of each hex.
+Errors run(Index n, bool tets, int order, double jitter = 0.0) {
   const EthierSteinman es{1.0, 1.0};
-  const mesh::Mesh m =
-      mesh::make_box_3d({Vec3(-1, -1, -1), Vec3(1, 1, 1), n, n, n, tets, std::nullopt});
+  mesh::Mesh m = mesh::make_box_3d({Vec3(-1, -1, -1), Vec3(1, 1, 1), n, n, n, tets, std::nullopt});
+  if (jitter > 0.0) m = mesh::testing::jittered(m, jitter * 2.0 / n, 5);
   const testing::EthierSteinmanAverages ex = testing::cell_averages(m, es);
   EXPECT_LT(ex.max_volume_error, 1e-12);
   FluidParams prm;
@@ -169,14 +172,14 @@ struct Study {
   double ov = 0, op = 0;
 };
 
-const Study& study(bool tets, int order, const std::vector<Index>& ns) {
-  static std::map<std::tuple<bool, int, std::vector<Index>>, Study> cache;
-  const auto key = std::make_tuple(tets, order, ns);
+const Study& study(bool tets, int order, const std::vector<Index>& ns, double jitter = 0.0) {
+  static std::map<std::tuple<bool, int, std::vector<Index>, double>, Study> cache;
+  const auto key = std::make_tuple(tets, order, ns, jitter);
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
   Study s;
   for (const Index n : ns) {
-    const Errors e = run(n, tets, order);
+    const Errors e = run(n, tets, order, jitter);
     EXPECT_TRUE(e.converged) << n << " residual " << e.residual;
     std::printf(
         "ethier-steinman %s p=%d n=%d h=%.4f L2 u=%.3e v=%.3e w=%.3e |u|=%.3e p=%.3e "
@@ -191,8 +194,10 @@ const Study& study(bool tets, int order, const std::vector<Index>& ns) {
   const int fit = ns.size() >= 4 ? 3 : static_cast<int>(ns.size());
   s.ov = testing::fitted_order(s.h, s.vel, fit);
   s.op = testing::fitted_order(s.h, s.p, fit);
-  std::printf("ethier-steinman %s p=%d fitted orders (finest %d): velocity %.2f pressure %.2f\n",
-              tets ? "tet" : "hex", order, fit, s.ov, s.op);
+  std::printf(
+      "ethier-steinman %s p=%d jitter %.2f fitted orders (finest %d): velocity %.2f pressure "
+      "%.2f\n",
+      tets ? "tet" : "hex", order, jitter, fit, s.ov, s.op);
   return cache.emplace(key, s).first->second;
 }
 
@@ -324,6 +329,16 @@ TEST(EthierSteinman3d, Order1HexesPressureSecondOrder) {
 //   left.
 TEST(EthierSteinman3d, Order1TetsSecondOrder) {
   const Study& s = study(true, 1, {6, 8, 10, 12});
+  EXPECT_GE(s.ov, 1.7);
+  EXPECT_GE(s.op, 1.7);
+}
+
+// The same study on jittered tets: interior points moved by up to 0.2 of the spacing (fixed
+// seed), so the tets are no longer the six Kuhn shapes the corrections were derived on
+// (tet_face_mean.hpp assumes no such structure). Measured (2026-12-24): velocity 2.08, pressure
+// 1.80 (jitter 0.1: 2.06, 1.78; Kuhn tets above: 2.06, 1.77); L2 p 0.363, 0.231, 0.153, 0.112.
+TEST(EthierSteinman3d, Order1JitteredTetsSecondOrder) {
+  const Study& s = study(true, 1, {6, 8, 10, 12}, 0.2);
   EXPECT_GE(s.ov, 1.7);
   EXPECT_GE(s.op, 1.7);
 }
