@@ -1,6 +1,7 @@
 #include "mls/polynomial_basis.hpp"
 
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -50,6 +51,44 @@ void powers(const Vec3& xi, Real pw[3][5]) {
     pw[k][3] = pw[k][2] * xi[k];
     pw[k][4] = pw[k][3] * xi[k];
   }
+}
+
+// For each basis entry alpha, the entries beta <= alpha (componentwise) in basis order, with
+// C(alpha, beta) = prod_k binom(alpha_k, beta_k), alpha - beta and |beta|: the terms of
+// eval_averaged_basis, listed once instead of testing all m^2 pairs at every call (the MLS
+// set-up's hot spot in 3D: 84 of the 400 cubic pairs are terms).
+struct SubTerm {
+  int c;
+  Real coef;
+  Exps diff;
+  int order;
+};
+struct SubTerms {
+  std::vector<int> offset;  // terms of entry i: [offset[i], offset[i + 1])
+  std::vector<SubTerm> terms;
+};
+
+SubTerms make_sub_terms(int dim) {
+  const Exps* t = exps_table(dim);
+  const int n = dim == 2 ? static_cast<int>(kExps2d.size()) : static_cast<int>(kExps3d.size());
+  SubTerms out;
+  out.offset.push_back(0);
+  for (int i = 0; i < n; ++i) {
+    const Exps& a = t[i];
+    for (int c = 0; c < n; ++c) {
+      const Exps& b = t[c];
+      if (b[0] > a[0] || b[1] > a[1] || b[2] > a[2]) continue;
+      const Real coef = kBinomial[a[0]][b[0]] * kBinomial[a[1]][b[1]] * kBinomial[a[2]][b[2]];
+      out.terms.push_back({c, coef, {a[0] - b[0], a[1] - b[1], a[2] - b[2]}, b[0] + b[1] + b[2]});
+    }
+    out.offset.push_back(static_cast<int>(out.terms.size()));
+  }
+  return out;
+}
+
+const SubTerms& sub_terms(int dim) {
+  static const SubTerms t2 = make_sub_terms(2), t3 = make_sub_terms(3);
+  return dim == 2 ? t2 : t3;
 }
 
 }  // namespace
@@ -126,18 +165,15 @@ void eval_averaged_basis(int dim, int degree, const Vec3& xi_j, Real h, const Re
   const Real inv_h = 1.0 / h;
   const Real inv_h_pow[5] = {1.0, inv_h, inv_h * inv_h, inv_h * inv_h * inv_h,
                              inv_h * inv_h * inv_h * inv_h};
-  const Exps* t = exps_table(dim);
+  const SubTerms& st = sub_terms(dim);
   const int m = basis_size(dim, degree);
   for (int i = 0; i < m; ++i) {
-    const Exps& a = t[i];
     Real sum = 0.0;
     // β ≤ α runs over basis entries of degree ≤ |α| (all are < m).
-    for (int c = 0; c < m; ++c) {
-      const Exps& b = t[c];
-      if (b[0] > a[0] || b[1] > a[1] || b[2] > a[2]) continue;
-      const Real coef = kBinomial[a[0]][b[0]] * kBinomial[a[1]][b[1]] * kBinomial[a[2]][b[2]];
-      sum += coef * pw[0][a[0] - b[0]] * pw[1][a[1] - b[1]] * pw[2][a[2] - b[2]] * moments[c] *
-             inv_h_pow[b[0] + b[1] + b[2]];
+    for (int k = st.offset[i]; k < st.offset[i + 1]; ++k) {
+      const SubTerm& b = st.terms[k];
+      sum += b.coef * pw[0][b.diff[0]] * pw[1][b.diff[1]] * pw[2][b.diff[2]] * moments[b.c] *
+             inv_h_pow[b.order];
     }
     out[i] = sum;
   }
