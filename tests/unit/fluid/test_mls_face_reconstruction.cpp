@@ -202,6 +202,24 @@ TEST_P(MlsFaceReconstructionTest, ReproducesPolynomialsOfDegreeP) {
   }
 }
 
+// Every other boundary face Dirichlet, and the jump term (eta = 4/3) with the solver's p = 2
+// setting (cubic gradients on tie-complete stencils, fluid_solver.cpp).
+std::vector<unsigned char> every_other_face(const mesh::Mesh& m) {
+  std::vector<unsigned char> mask(static_cast<std::size_t>(m.n_boundary_faces()), 0);
+  for (std::size_t k = 0; k < mask.size(); k += 2) mask[k] = 1;
+  return mask;
+}
+MlsReconstructionOptions solver_options(int degree) {
+  MlsReconstructionOptions opt;
+  opt.degree = degree;
+  opt.gradient_damping = 4.0 / 3.0;
+  if (degree == 2) {
+    opt.gradient_degree = 3;
+    opt.complete_ties = true;
+  }
+  return opt;
+}
+
 // The default face rows (the point rows summed with the quadrature weights, the solver's form)
 // give the face mean of the point gradients, jump term included: to round-off for any field,
 // and so the exact face mean of the gradient of a polynomial of degree <= p. They hold fewer
@@ -210,15 +228,8 @@ TEST_P(MlsFaceReconstructionTest, ReproducesPolynomialsOfDegreeP) {
 TEST_P(MlsFaceReconstructionTest, FaceRowsGiveTheMeanOfThePointGradients) {
   const Case& c = GetParam();
   const mesh::Mesh m = make_mesh(c.name);
-  std::vector<unsigned char> mask(static_cast<std::size_t>(m.n_boundary_faces()), 0);
-  for (std::size_t k = 0; k < mask.size(); k += 2) mask[k] = 1;
-  MlsReconstructionOptions opt;
-  opt.degree = c.degree;
-  opt.gradient_damping = 4.0 / 3.0;
-  if (c.degree == 2) {  // the solver's p = 2 setting (fluid_solver.cpp)
-    opt.gradient_degree = 3;
-    opt.complete_ties = true;
-  }
+  const std::vector<unsigned char> mask = every_other_face(m);
+  MlsReconstructionOptions opt = solver_options(c.degree);
   const MlsFaceReconstruction faces(m, opt, mask);
   opt.point_gradients = true;
   const MlsFaceReconstruction points(m, opt, mask);
@@ -264,15 +275,8 @@ TEST_P(MlsFaceReconstructionTest, FaceRowsGiveTheMeanOfThePointGradients) {
 TEST_P(MlsFaceReconstructionTest, FieldsPreparedTogetherAreThoseOfOneCallEach) {
   const Case& c = GetParam();
   const mesh::Mesh m = make_mesh(c.name);
-  std::vector<unsigned char> mask(static_cast<std::size_t>(m.n_boundary_faces()), 0);
-  for (std::size_t k = 0; k < mask.size(); k += 2) mask[k] = 1;
-  MlsReconstructionOptions opt;
-  opt.degree = c.degree;
-  opt.gradient_damping = 4.0 / 3.0;
-  if (c.degree == 2) {
-    opt.gradient_degree = 3;
-    opt.complete_ties = true;
-  }
+  const std::vector<unsigned char> mask = every_other_face(m);
+  MlsReconstructionOptions opt = solver_options(c.degree);
   const MlsFaceReconstruction rec(m, opt, mask);
   std::array<MlsField, 3> together, single;
   for (int i = 0; i < 3; ++i) {
