@@ -453,6 +453,7 @@ Vec3 MlsFaceReconstruction::face_gradient(Index f, const MlsField& field) const 
 void MlsFaceReconstruction::face_gradients(Index f, std::span<const MlsField> fields,
                                            std::span<Vec3> out) const {
   const std::size_t nf = fields.size();
+  FRAZIL_ASSERT(out.size() >= nf);
   if (options_.point_gradients) {
     for (std::size_t i = 0; i < nf; ++i) {
       out[i] = Vec3::Zero();

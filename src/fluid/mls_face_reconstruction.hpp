@@ -61,9 +61,10 @@
 // coefficients (not the value) and values_only (the face-integral pressure gradient,
 // mls_gradient.hpp) builds no Gauss-point gradients and no jump term.
 // The viscous flux takes the gradient only as its face mean sum_G w_G (grad u)_G, so by default
-// the Gauss-point rows are summed into one row per face while they are built (issue #6: a 3D
-// cubic Gauss-point stencil has 60-150 nodes and the 4 points of a quad face share most of
-// them, so the face row is ~2.5x smaller than the 4 point rows); face_gradient() gives the mean.
+// the Gauss-point rows are summed into one row per face while they are built (issue #6: the 4
+// points of a hex face share most of their cubic stencils; the face rows of a 5^3 hex box hold
+// 3.5x fewer coefficients than the point rows, 1.9x on 2D quads); face_gradient() gives the
+// mean.
 // point_gradients keeps the rows per point (gradient(q)), for the operator studies in the tests.
 //
 // Usage:

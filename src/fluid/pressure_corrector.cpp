@@ -27,7 +27,7 @@ const std::vector<Real>& corrected_fluxes(const mesh::Mesh& mesh, const FaceFlux
   out.resize(static_cast<std::size_t>(mesh.n_faces()));
   for (Index f = 0; f < mesh.n_faces(); ++f) {
     const Real pn = f < ni ? pp[mesh.neighbour(f)] : 0.0;
-    out[f] = pred.flux[f] - pred.p_coeff[f] * (pn - pp[mesh.owner(f)]) + nonorth[f];
+    out[f] = pred.flux[f] + (-pred.p_coeff[f] * (pn - pp[mesh.owner(f)]) + nonorth[f]);
   }
   return out;
 }
