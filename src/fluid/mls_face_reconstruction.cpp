@@ -491,12 +491,8 @@ Vec3 MlsFaceReconstruction::mls_gradient(Index q, std::span<const Real> values) 
         "fluid MLS reconstruction: Gauss-point gradients need point_gradients (built with "
         "face means only)");
   }
-  return row_gradient(q, values);
-}
-
-Vec3 MlsFaceReconstruction::row_gradient(Index row, std::span<const Real> values) const {
   Vec3 g = Vec3::Zero();
-  for (Index nz = grad_offset_[row]; nz < grad_offset_[row + 1]; ++nz) {
+  for (Index nz = grad_offset_[q]; nz < grad_offset_[q + 1]; ++nz) {
     const Real v = values[grad_column_[nz]];
     const Real* c = grad_coeff_.data() + static_cast<std::size_t>(nz) * dim_;
     for (int k = 0; k < dim_; ++k) g[k] += c[k] * v;

@@ -222,7 +222,6 @@ class MlsFaceReconstruction {
   void append_gradient_rows(const mls::StencilBuilder& builder, const mls::StencilOptions& so,
                             const mls::OperatorOptions& oo, std::span<const std::uint8_t> gnear,
                             std::span<const Real> node_moments, Index f0, Index f1);
-  Vec3 row_gradient(Index row, std::span<const Real> values) const;
   // The jump term at Gauss point q (zero where damping_[q] is).
   Vec3 jump_gradient(Index q, const MlsField& field) const;
 

@@ -202,6 +202,16 @@ TEST_P(MlsFaceReconstructionTest, ReproducesPolynomialsOfDegreeP) {
   }
 }
 
+// A non-polynomial field of n_columns() values (phase shifts it), not yet prepared.
+MlsField arbitrary_field(const MlsFaceReconstruction& rec, Real phase = 0.0) {
+  MlsField field;
+  field.values.resize(static_cast<std::size_t>(rec.n_columns()));
+  for (std::size_t k = 0; k < field.values.size(); ++k) {
+    field.values[k] = std::sin(1.0 + 0.7 * static_cast<Real>(k) + phase);
+  }
+  return field;
+}
+
 // Every other boundary face Dirichlet, and the jump term (eta = 4/3) with the solver's p = 2
 // setting (cubic gradients on tie-complete stencils, fluid_solver.cpp).
 std::vector<unsigned char> every_other_face(const mesh::Mesh& m) {
@@ -242,11 +252,7 @@ TEST_P(MlsFaceReconstructionTest, FaceRowsGiveTheMeanOfThePointGradients) {
     EXPECT_EQ(faces.gradient_nonzeros(), points.gradient_nonzeros());
   }
   EXPECT_THROW(faces.gradient(0, MlsField{}), std::logic_error);
-  MlsField field;
-  field.values.resize(static_cast<std::size_t>(faces.n_columns()));
-  for (std::size_t k = 0; k < field.values.size(); ++k) {
-    field.values[k] = std::sin(1.0 + 0.7 * static_cast<Real>(k));
-  }
+  MlsField field = arbitrary_field(faces);
   faces.prepare(field);
   Real diff = 0.0, scale = 0.0;
   for (Index f = 0; f < m.n_faces(); ++f) {
@@ -280,10 +286,7 @@ TEST_P(MlsFaceReconstructionTest, FieldsPreparedTogetherAreThoseOfOneCallEach) {
   const MlsFaceReconstruction rec(m, opt, mask);
   std::array<MlsField, 3> together, single;
   for (int i = 0; i < 3; ++i) {
-    together[i].values.resize(static_cast<std::size_t>(rec.n_columns()));
-    for (std::size_t k = 0; k < together[i].values.size(); ++k) {
-      together[i].values[k] = std::sin(1.0 + 0.7 * static_cast<Real>(k) + 2.1 * i);
-    }
+    together[i] = arbitrary_field(rec, 2.1 * i);
     single[i].values = together[i].values;
     rec.prepare(single[i]);
   }
@@ -343,11 +346,7 @@ TEST(MlsFaceReconstruction, ValuesOnlyKeepsTheSideValues) {
       EXPECT_GT(full.gauss_stats().n_points, 0);
       EXPECT_EQ(values.gauss_stats().n_points, 0);
       ASSERT_EQ(values.n_columns(), full.n_columns());
-      MlsField field, field_full;
-      field.values.resize(static_cast<std::size_t>(full.n_columns()));
-      for (std::size_t k = 0; k < field.values.size(); ++k) {
-        field.values[k] = std::sin(1.0 + 0.7 * static_cast<Real>(k));
-      }
+      MlsField field = arbitrary_field(full), field_full;
       field_full.values = field.values;
       values.prepare(field);
       full.prepare(field_full);

@@ -119,14 +119,11 @@ TEST(TetFaceMean, CorrectedInterpolationGivesFaceMeanOffset) {
     const KuhnBox s = kuhn_box(3, jitter);
     const mesh::Mesh& m = s.mesh;
     const FittedBox fit = fit_box(s);
-    const TetFaceMean& fm = fit.face_mean;
-    const std::vector<Vec3>& grad = fit.grad;
-    const std::vector<Mat3>& hess = fit.hess;
     // grad_ls = 0: du is then the whole correction (skewness, Hermite, face mean) with the fitted
     // gradients, and the corrected linear interpolation of the cell averages is the face mean.
     const std::vector<Vec3> zero(static_cast<std::size_t>(m.n_cells()), Vec3::Zero());
     std::vector<Vec3> du(static_cast<std::size_t>(m.n_internal_faces()), Vec3::Zero());
-    fm.add_face_terms(1, zero, grad, hess, du);
+    fit.face_mean.add_face_terms(1, zero, fit.grad, fit.hess, du);
     Real worst_plain = 0.0;
     for (Index f = 0; f < m.n_internal_faces(); ++f) {
       const Index P = m.owner(f), N = m.neighbour(f);
@@ -150,13 +147,10 @@ TEST(TetFaceMean, ViscousCorrectionGivesCentroidGradientFlux) {
     const KuhnBox s = kuhn_box(3, jitter);
     const mesh::Mesh& m = s.mesh;
     const FittedBox fit = fit_box(s);
-    const TetFaceMean& fm = fit.face_mean;
-    const std::vector<Vec3>& grad = fit.grad;
-    const std::vector<Mat3>& hess = fit.hess;
     const std::vector<Vec3> zero(static_cast<std::size_t>(m.n_cells()), Vec3::Zero());
     for (const bool transpose : {false, true}) {
       std::vector<Vec3> dv(static_cast<std::size_t>(m.n_internal_faces()), Vec3::Zero());
-      fm.add_viscous_terms(1, zero, grad, hess, transpose, dv);
+      fit.face_mean.add_viscous_terms(1, zero, fit.grad, fit.hess, transpose, dv);
       Real worst_plain = 0.0;
       for (Index f = 0; f < m.n_internal_faces(); ++f) {
         const Vec3& S = m.face_area_vector(f);
