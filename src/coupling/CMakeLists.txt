@@ -9,6 +9,7 @@ add_library(frazil_coupling
   drag_adapter.cpp
   momentum_exchange.cpp
   injection.cpp
+  coupling_modes.cpp
   coupled_fluid_provider.cpp
   particle_id_map.cpp
   coupling_params.cpp

@@ -63,9 +63,18 @@ class SnapshotSchedule {
 FilterSnapshot snapshot_of(const FilterMonitors& m, const mesh::Mesh& mesh,
                            const fluid::FluidSolver& fluid, const particles::ParticleSystem& parts,
                            const CoupledSystem& sys) {
+  FilterSnapshot s = coupled_snapshot(m.time, mesh, fluid, parts, sys);
+  s.particle_in_deposit = m.deposit.in_deposit;
+  return s;
+}
+
+}  // namespace
+
+FilterSnapshot coupled_snapshot(Real time, const mesh::Mesh& mesh, const fluid::FluidSolver& fluid,
+                                const particles::ParticleSystem& parts, const CoupledSystem& sys) {
   const auto& st = parts.store();
   FilterSnapshot s;
-  s.time = m.time;
+  s.time = time;
   s.mesh = &mesh;
   s.velocity = &fluid.velocity();
   s.pressure = fluid.pressure();
@@ -79,12 +88,9 @@ FilterSnapshot snapshot_of(const FilterMonitors& m, const mesh::Mesh& mesh,
   // were removed since (escape), in which case it is left out.
   if (parts.contact_force().size() == st.radius().size())
     s.particle_contact_force = parts.contact_force();
-  s.particle_in_deposit = m.deposit.in_deposit;
   s.contacts = &parts.contact_network();
   return s;
 }
-
-}  // namespace
 
 mesh::Mesh make_filter_mesh(const FilterCaseParams& params) {
   mesh::ChannelSpec spec{params.length, params.height, params.nx, params.ny};

@@ -96,6 +96,10 @@ struct FilterSnapshot {
   const particles::contact::ContactForceNetwork* contacts = nullptr;
 };
 
+// The snapshot of a coupled run at `time` (particle_in_deposit left empty).
+FilterSnapshot coupled_snapshot(Real time, const mesh::Mesh& mesh, const fluid::FluidSolver& fluid,
+                                const particles::ParticleSystem& parts, const CoupledSystem& sys);
+
 // The objects of a running case, for a checkpoint to read and a restart to restore
 // (app/runners/coupled_checkpoint.hpp): everything that carries from one step to the next.
 // `pump` is null with a fixed inlet.

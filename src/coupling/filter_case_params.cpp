@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "coupling/coupling_modes.hpp"
 
 namespace frazil::coupling {
 
@@ -38,7 +39,7 @@ particles::ParticleSystemConfig FilterCaseParams::default_particles() {
   c.gravity = Vec3(0, -9.81, 0);
   c.drag = particles::DragLaw::schiller_naumann;  // consistent mode hands k_p through it
   c.buoyancy = particles::BuoyancyModel::archimedes;
-  c.added_mass_coefficient = 0.5;  // a sphere's C_A (method.md §3.1): +46 % inertia for ice in fuel
+  c.added_mass_coefficient = kSphereAddedMass;
   c.solver = particles::contact::SolverKind::apgd;
   c.tolerance_relative = 1e-3;
   return c;
@@ -56,23 +57,11 @@ void FilterCaseParams::use_short_case() {
 }
 
 void FilterCaseParams::use_paper_mode() {
-  coupling.mode = CouplingMode::paper;
-  coupling.map_2d_to_3d = false;
-  coupling.fluid_viscosity = MixtureViscosityModel::paper;
-  coupling.ergun_inertial = true;
-  fluid.porous_viscosity = "mixture";
-  particles.drag = particles::DragLaw::paper;
-  particles.paper_cd_cap = true;
-  particles.added_mass_coefficient = 0;  // the paper leaves the virtual-mass force out (§3.1.1)
+  coupling::use_paper_mode(coupling, fluid, particles);
 }
 
 void FilterCaseParams::use_consistent_mode() {
-  coupling.mode = CouplingMode::consistent;
-  coupling.map_2d_to_3d = true;
-  coupling.fluid_viscosity = MixtureViscosityModel::none;
-  fluid.porous_viscosity = "fluid";
-  particles.drag = particles::DragLaw::schiller_naumann;
-  particles.added_mass_coefficient = default_particles().added_mass_coefficient;
+  coupling::use_consistent_mode(coupling, fluid, particles);
 }
 
 void FilterCaseParams::validate() const {

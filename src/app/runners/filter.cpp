@@ -21,6 +21,7 @@
 #include "app/runners/coupled_checkpoint.hpp"
 #include "app/runners/snapshot_output.hpp"
 #include "app/setup/fluid_setup.hpp"
+#include "app/setup/particle_setup.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "coupling/filter_case.hpp"
@@ -123,66 +124,19 @@ coupling::FilterCaseParams read_filter_params(const config::ResolvedConfig& cfg,
   p.nx = static_cast<Index>(cfg.get_int("mesh.nx"));
   p.ny = static_cast<Index>(cfg.get_int("mesh.ny"));
 
-  if (cfg.get_string("coupling.mode") == "paper") p.use_paper_mode();
-  // After the mode, which sets its own default (auto: mapped in consistent, area in paper mode).
-  const std::string alpha = cfg.get_string("coupling.closure_solid_fraction");
-  if (alpha != "auto") p.coupling.map_2d_to_3d = alpha == "mapped";
   p.stall_steps = static_cast<int>(cfg.get_int("coupling.stall_steps"));
   p.stall_residual_factor = cfg.get_real("coupling.stall_residual_factor");
   p.inlet_velocity = cfg.get_real("fluid.inlet_velocity");
   read_inlet(cfg, p);
   apply_fluid_keys(cfg, p.fluid);
-  p.coupling.dilute_drag = coupling::dilute_drag_from_name(cfg.get_string("coupling.dilute_drag"));
-  p.coupling.interpolation =
-      coupling::interpolation_from_name(cfg.get_string("coupling.interpolation"));
   if (cfg.get_bool("fluid.steady"))
     throw cfg.error_at("fluid.steady", "the filter case is transient: must be false");
 
-  // The paper mode fixes its own drag law; a drag key set explicitly still wins.
-  if (cfg.get_string("coupling.mode") != "paper" ||
-      cfg.entry("particles.drag").origin != config::Origin::default_value)
-    p.particles.drag = particles::drag_law_from_name(cfg.get_string("particles.drag"));
-  // The paper mode leaves added mass out; a key set explicitly still wins.
-  if (cfg.get_string("coupling.mode") != "paper" ||
-      cfg.entry("particles.added_mass").origin != config::Origin::default_value)
-    p.particles.added_mass_coefficient = cfg.get_real("particles.added_mass");
-  p.particles.buoyancy = particles::buoyancy_model_from_name(cfg.get_string("particles.buoyancy"));
-  p.particles.solver = particles::contact::solver_from_name(cfg.get_string("particles.solver"));
-  p.particles.tolerance_relative = cfg.get_real("particles.tolerance_relative");
-  p.particles.gravity = run.physics.gravity;
+  apply_coupled_model_keys(cfg, run, p.fluid, p.particles, p.coupling);
 
   p.injection.concentration_ppm = cfg.get_real("injection.concentration_ppm");
-  p.injection.ice_density = cfg.get_real("injection.ice_density");
-  p.injection.porosity = cfg.get_real("injection.porosity");
-  p.injection.r_min = cfg.get_real("injection.r_min");
-  p.injection.r_max = cfg.get_real("injection.r_max");
-  if (!(p.injection.r_min <= p.injection.r_max))
-    throw cfg.error_at("injection.r_max", "must be >= injection.r_min");
-  p.injection.distribution =
-      coupling::radius_distribution_from_name(cfg.get_string("injection.radius_distribution"));
-  if (p.injection.distribution == coupling::RadiusDistribution::log_normal) {
-    p.injection.log_normal_median = cfg.get_real("injection.log_normal_median");
-    p.injection.log_normal_sigma = cfg.get_real("injection.log_normal_sigma");
-    // A law mostly outside [r_min, r_max] is not what the user meant: say where, before the run.
-    const Real q = p.injection.log_normal_fraction_in_range();
-    if (!(q >= coupling::kMinLogNormalFractionInRange))
-      throw cfg.error_at(
-          cfg.entry("injection.log_normal_median").origin != config::Origin::default_value
-              ? "injection.log_normal_median"
-              : "injection.radius_distribution",
-          fmt::format("the log-normal law (median {} m, sigma {}) has {:.3g} % of its mass in "
-                      "[injection.r_min, injection.r_max] = [{}, {}] m; at least {} % is needed "
-                      "(radii are drawn from the law truncated to that range)",
-                      p.injection.log_normal_median, p.injection.log_normal_sigma, 100 * q,
-                      p.injection.r_min, p.injection.r_max,
-                      100 * coupling::kMinLogNormalFractionInRange));
-  } else {
-    for (const char* key : {"injection.log_normal_median", "injection.log_normal_sigma"})
-      if (cfg.entry(key).origin != config::Origin::default_value)
-        throw cfg.error_at(key, "is used only with injection.radius_distribution = \"log_normal\"");
-  }
+  read_release_keys(cfg, "injection.", p.injection);
   p.injection.seed = static_cast<std::uint64_t>(cfg.get_int("injection.seed"));
-  if (cfg.has("injection.stop_time")) p.injection.stop_time = cfg.get_real("injection.stop_time");
 
   read_filter_medium(cfg, p);
 
