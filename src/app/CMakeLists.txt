@@ -21,10 +21,12 @@ add_library(frazil_app_lib
   runners/fluid.cpp
   runners/fluid_checkpoint.cpp
   runners/snapshot_output.cpp
+  runners/monitor_recorder.cpp
   setup/case_expressions.cpp
   setup/mesh_setup.cpp
   setup/boundary_setup.cpp
   setup/fluid_setup.cpp
+  setup/particle_setup.cpp
   monitors/monitor.cpp
   monitors/sampled_fields.cpp
   monitors/series_monitors.cpp

@@ -483,10 +483,13 @@ void FluidSolver::check_divergence(const IterationReport& it, long step, int out
   const int dim = mesh_->dim();
   const Real r = it.max_residual(dim);
   auto fail = [&](const std::string& why) {
+    // step: 1 for the first time step; 0 in a steady solve, whose iterations are counted alone.
+    const std::string where = step > 0 ? fmt::format("step {}, outer iteration {}", step, outer)
+                                       : fmt::format("iteration {}", outer);
     throw RunError(
-        fmt::format("fluid: diverged at step {}, outer iteration {} ({}; momentum residual {:.4g}, "
-                    "continuity {:.4g})",
-                    step, outer, why, it.momentum_residual[0], it.continuity));
+        fmt::format("fluid: diverged at {} ({}; momentum residual {:.4g}, continuity "
+                    "{:.4g})",
+                    where, why, it.momentum_residual[0], it.continuity));
   };
   if (!std::isfinite(r)) fail("non-finite residual");
   // Growth is measured from the first residual above the outer tolerance: a fluid at rest has
@@ -496,10 +499,20 @@ void FluidSolver::check_divergence(const IterationReport& it, long step, int out
     fail(fmt::format("residual {:.4g} is more than {:g} times its first value {:.4g}", r,
                      params_.divergence_factor, first_residual_));
   }
+  // The first non-finite value, named by its field and cell.
+  static constexpr const char* kVelocity[] = {"ux", "uy", "uz"};
   for (Index c = 0; c < mesh_->n_cells(); ++c) {
-    if (!std::isfinite(state_.p[c]) || !std::isfinite(state_.u[0][c]) ||
-        !std::isfinite(state_.u[1][c])) {
-      fail("NaN/Inf in the fields at cell " + std::to_string(c));
+    const char* field = nullptr;
+    Real value = state_.p[c];
+    if (!std::isfinite(value)) field = "pressure";
+    for (int d = 0; d < dim && field == nullptr; ++d) {
+      value = state_.u[d][c];
+      if (!std::isfinite(value)) field = kVelocity[d];
+    }
+    if (field != nullptr) {
+      const Vec3& x = mesh_->cell_centroid(c);
+      fail(fmt::format("{} = {} at cell {}, centroid ({:.6g}, {:.6g}, {:.6g}) m", field, value, c,
+                       x[0], x[1], x[2]));
     }
   }
 }

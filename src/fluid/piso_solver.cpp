@@ -14,7 +14,7 @@ StepReport FluidSolver::piso_step(const TimeDiscretisation& td) {
   it.linear_solvers_converged = mr.converged;
   for (int k = 0; k < params_.piso_correctors; ++k) correct(1.0, it);
   report.iterations.push_back(it);
-  check_divergence(it, state_.step_index, 1);
+  check_divergence(it, state_.step_index + 1, 1);
   report.outer_iterations = 1;
   report.converged = true;
   return report;

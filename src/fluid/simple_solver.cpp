@@ -42,7 +42,7 @@ StepReport FluidSolver::simple_step(const TimeDiscretisation& td) {
   StepReport report;
   for (int outer = 1; outer <= params_.max_outer_iterations; ++outer) {
     report.iterations.push_back(simple_iteration(td));
-    check_divergence(report.iterations.back(), state_.step_index, outer);  // 5
+    check_divergence(report.iterations.back(), state_.step_index + 1, outer);  // 5
     report.outer_iterations = outer;
     if (outer > 1 &&
         report.iterations.back().max_residual(mesh_->dim()) <= params_.outer_tolerance) {

@@ -27,6 +27,7 @@
 #include "app/runner_registry.hpp"
 #include "app/runners/checkpoint_schedule.hpp"
 #include "app/runners/fluid_checkpoint.hpp"
+#include "app/runners/monitor_recorder.hpp"
 #include "app/setup/fluid_setup.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
@@ -88,51 +89,6 @@ class FieldOutput {
   int count_ = 0;
 };
 
-// The monitors with their recording period; `last` records every monitor.
-class MonitorRecorder {
- public:
-  // `resumed`: each monitor's recordings at the checkpoint a run continues from.
-  MonitorRecorder(std::vector<std::unique_ptr<Monitor>>& monitors, const fs::path& results,
-                  const std::vector<std::int64_t>* resumed)
-      : monitors_(monitors), directory_(results / "monitors"), recordings_(monitors.size(), 0) {
-    if (resumed != nullptr) recordings_ = *resumed;
-    if (monitors_.empty()) return;
-    fs::create_directories(directory_);
-    for (std::size_t k = 0; k < monitors_.size(); ++k) {
-      if (resumed != nullptr) {
-        monitors_[k]->reopen(directory_, static_cast<std::size_t>(recordings_[k]));
-      } else {
-        monitors_[k]->open(directory_);
-      }
-    }
-  }
-  void record(const fluid::FluidSolver& f, long step, Real time, bool last) {
-    for (std::size_t k = 0; k < monitors_.size(); ++k) {
-      if (last || step % monitors_[k]->every_steps() == 0) {
-        monitors_[k]->record(f, time);
-        ++recordings_[k];
-      }
-    }
-  }
-  const std::vector<std::int64_t>& recordings() const { return recordings_; }
-  void report(const fluid::FluidSolver& f) const {
-    for (const auto& m : monitors_) {
-      if (std::string line = m->report(f); !line.empty()) spdlog::info("{}", line);
-    }
-  }
-  std::size_t draw(const fs::path& figures, const render::FigureOptions& options,
-                   bool steady) const {
-    std::size_t n = 0;
-    for (const auto& m : monitors_) n += m->draw(figures, options, steady).size();
-    return n;
-  }
-
- private:
-  std::vector<std::unique_ptr<Monitor>>& monitors_;
-  fs::path directory_;
-  std::vector<std::int64_t> recordings_;
-};
-
 render::FigureOptions figure_options(const RunSettings& run) {
   render::FigureOptions options;
   options.format = render::image_format_from_name(run.output.figure_format);
@@ -173,18 +129,6 @@ void draw_field_maps(const RunContext& context, const mesh::Mesh& m, const fluid
   render::draw_run_figures(figures, {snap}, nullptr, options);
 }
 
-std::unique_ptr<fluid::FluidSolver> make_solver(FluidSetup& s) {
-  auto f = std::make_unique<fluid::FluidSolver>(*s.mesh, s.params, *s.boundary);
-  for (const PorousZone& z : s.porous_zones) f->set_porous_jump(z.faces, z.params);
-  if (s.initial_velocity) {
-    const expr::VectorExpression u = *s.initial_velocity;
-    const expr::Expression p = *s.initial_pressure;
-    f->set_initial_condition([&u](const Vec3& x) { return u.evaluate_checked(x, 0.0); },
-                             [&p](const Vec3& x) { return p.evaluate_checked(x, 0.0); });
-  }
-  return f;
-}
-
 void solve_steady(RunContext& context, FluidSetup& s, fluid::FluidSolver& f,
                   MonitorRecorder& monitors, FieldOutput& output) {
   SeriesWriter series(context.results / "series.csv", kSteadyColumns);
@@ -214,6 +158,21 @@ void solve_steady(RunContext& context, FluidSetup& s, fluid::FluidSolver& f,
         s.params.outer_tolerance, r.outer_iterations));
 }
 
+// A step failed: writes the state before it (a checkpoint, and the fields if output.vtk) and
+// returns the error to throw, which says where that state is.
+RunError stopped_at_last_good(const RunContext& context, const FluidSetup& s, fluid::FluidSolver& f,
+                              FieldOutput& output, const io::CheckpointFile& last_good,
+                              const RunError& error) {
+  const std::int64_t good_step = last_good.integers("run.progress").front();
+  const fs::path checkpoint = io::write_checkpoint(context.results, good_step, last_good);
+  restore_fluid_checkpoint(last_good, s, f);
+  if (context.settings.output.vtk) output.write(f, f.time());
+  return RunError(fmt::format(
+      "{}\nthe last good state, after step {} (t = {:.6g} s), is written: checkpoint {}{}",
+      error.what(), good_step, f.time(), checkpoint.string(),
+      context.settings.output.vtk ? " and the last entry of fields.pvd" : ""));
+}
+
 struct TransientEnd {
   Real time = 0.0;
   long step = 0;
@@ -239,11 +198,24 @@ TransientEnd step_in_time(RunContext& context, FluidSetup& s, fluid::FluidSolver
   TransientEnd end;
   end.time = f.time();
   const long first = resumed != nullptr ? static_cast<long>(resumed->step) + 1 : 1;
+  // The state after the last step that went well: when a step fails (divergence), it is
+  // written as a checkpoint and as the last entry of fields.pvd.
+  std::optional<io::CheckpointFile> last_good;
   for (long n = first; n <= steps; ++n) {
-    fluid::StepReport r;
     {
+      auto t = context.timers.scope("checkpoint");
+      last_good = make_fluid_checkpoint(
+          s, f,
+          FluidRunProgress{n - 1, static_cast<std::int64_t>(series->rows_written()),
+                           monitors.recordings(), output.entries()});
+    }
+    fluid::StepReport r;
+    try {
       auto t = context.timers.scope("fluid step");
       r = f.step(s.time->dt);
+    } catch (const RunError& e) {
+      progress.finish();
+      throw stopped_at_last_good(context, s, f, output, *last_good, e);
     }
     end.time = r.time;
     end.step = n;
@@ -287,7 +259,7 @@ TransientEnd step_in_time(RunContext& context, FluidSetup& s, fluid::FluidSolver
 }
 
 void run_fluid(RunContext& context, FluidSetup& s, const io::CheckpointFile* restart) {
-  std::unique_ptr<fluid::FluidSolver> f = make_solver(s);
+  std::unique_ptr<fluid::FluidSolver> f = make_fluid_solver(s);
   std::optional<FluidRunProgress> resumed;
   if (restart != nullptr) {
     resumed = restore_fluid_checkpoint(*restart, s, *f);

@@ -145,6 +145,18 @@ FluidSetup build_fluid_setup(const config::ResolvedConfig& cfg) {
   return s;
 }
 
+std::unique_ptr<fluid::FluidSolver> make_fluid_solver(const FluidSetup& s) {
+  auto f = std::make_unique<fluid::FluidSolver>(*s.mesh, s.params, *s.boundary);
+  for (const PorousZone& z : s.porous_zones) f->set_porous_jump(z.faces, z.params);
+  if (s.initial_velocity) {
+    const expr::VectorExpression u = *s.initial_velocity;
+    const expr::Expression p = *s.initial_pressure;
+    f->set_initial_condition([&u](const Vec3& x) { return u.evaluate_checked(x, 0.0); },
+                             [&p](const Vec3& x) { return p.evaluate_checked(x, 0.0); });
+  }
+  return f;
+}
+
 std::string FluidSetup::summary() const {
   std::string text = fmt::format("  mesh     {}D, {} cells, {} faces; {}\n", mesh->dim(),
                                  mesh->n_cells(), mesh->n_faces(), mesh::quality_summary(*mesh));

@@ -48,6 +48,10 @@ struct FluidSetup {
 // and monitors at once).
 FluidSetup build_fluid_setup(const config::ResolvedConfig& config);
 
+// The solver of the set-up: its boundary conditions, porous zones and initial state ([initial],
+// else rest). The set-up must outlive it.
+std::unique_ptr<fluid::FluidSolver> make_fluid_solver(const FluidSetup& setup);
+
 // FluidParams from [fluid] (density, viscosity, relaxation, tolerances, algorithm, ...).
 fluid::FluidParams read_fluid_params(const config::ResolvedConfig& config);
 // Sets the [fluid] solver keys on `p` and leaves the rest as it is (the filter case starts from

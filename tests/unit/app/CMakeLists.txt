@@ -41,3 +41,7 @@ frazil_add_test(NAME test_app_coupled_restart LABEL unit
 # One test stops the built executable with SIGTERM.
 add_dependencies(test_app_coupled_restart frazil)
 target_compile_definitions(test_app_coupled_restart PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
+frazil_add_test(NAME test_app_divergence_stop LABEL unit
+  SOURCES test_divergence_stop.cpp
+  LIBS frazil_app_lib)
+target_compile_definitions(test_app_divergence_stop PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
