@@ -5,6 +5,7 @@ add_library(frazil_mesh
   cell_types.cpp
   checks.cpp
   connectivity.cpp
+  zone_sides.cpp
   quality.cpp
   baffle.cpp
   describe.cpp

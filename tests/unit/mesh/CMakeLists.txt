@@ -5,3 +5,4 @@ frazil_add_test(NAME test_mesh_checks LABEL unit SOURCES test_checks.cpp LIBS fr
 frazil_add_test(NAME test_mesh_point_locator LABEL unit SOURCES test_point_locator.cpp LIBS frazil_mesh)
 frazil_add_test(NAME test_mesh_baffle LABEL unit SOURCES test_baffle.cpp LIBS frazil_mesh)
 frazil_add_test(NAME test_mesh_connectivity LABEL unit SOURCES test_connectivity.cpp LIBS frazil_mesh)
+frazil_add_test(NAME test_mesh_zone_sides LABEL unit SOURCES test_zone_sides.cpp LIBS frazil_mesh)
