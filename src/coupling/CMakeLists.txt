@@ -18,6 +18,8 @@ add_library(frazil_coupling
   coupled_step_particles.cpp
   coupled_step_state.cpp
   deposit_monitor.cpp
+  zone_face_locator.cpp
+  zone_deposit.cpp
   stall_monitor.cpp
   filter_monitors.cpp
   column_sums.cpp

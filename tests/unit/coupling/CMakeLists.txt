@@ -16,3 +16,5 @@ frazil_add_test(NAME test_coupling_column_sums LABEL unit
   SOURCES test_coupling_column_sums.cpp LIBS frazil_coupling)
 frazil_add_test(NAME test_coupling_zone_face_locator LABEL unit
   SOURCES test_coupling_zone_face_locator.cpp LIBS frazil_coupling)
+frazil_add_test(NAME test_coupling_zone_deposit LABEL unit
+  SOURCES test_coupling_zone_deposit.cpp LIBS frazil_coupling frazil_mesh_gmsh)
