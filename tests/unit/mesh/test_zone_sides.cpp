@@ -33,6 +33,7 @@ TEST(MeshZoneSides, AFilterAcrossAChannelSplitsItAtItsLine) {
   const Index r = smallest_cell(m, [&](Index c) { return !left(c); });
   ASSERT_NE(l, r);
   for (Index c = 0; c < m.n_cells(); ++c) EXPECT_EQ(side[c], left(c) ? l : r) << "cell " << c;
+  EXPECT_TRUE(zone_separates(m, z.faces, side));
 }
 
 TEST(MeshZoneSides, APartialZoneLeavesOneSide) {
@@ -41,6 +42,7 @@ TEST(MeshZoneSides, APartialZoneLeavesOneSide) {
   part.pop_back();
   const std::vector<Index> side = zone_sides(m, part);
   for (Index c = 0; c < m.n_cells(); ++c) EXPECT_EQ(side[c], 0);
+  EXPECT_FALSE(zone_separates(m, part, side));
 }
 
 TEST(MeshZoneSides, AStaircaseZoneSplitsTheCellsAtTheSteps) {
