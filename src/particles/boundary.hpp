@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "particles/particle_store.hpp"
 
 namespace frazil::particles {
 
@@ -60,6 +61,12 @@ class BoundaryFaces {
   // (sieve rules applied by the implementation).
   virtual void find_contacts(std::span<const Vec3> x, std::span<const Real> radius, Real delta,
                              std::vector<BoundaryContact>& out) const = 0;
+  // Marks escaped every free particle that has left through an escape face; returns how
+  // many. Faces without escape leave this default.
+  virtual Index mark_escaped(std::span<const Vec3> /*x*/, std::span<const Real> /*radius*/,
+                             std::span<ParticleState> /*state*/) const {
+    return 0;
+  }
 };
 
 }  // namespace frazil::particles

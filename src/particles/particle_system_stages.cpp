@@ -179,6 +179,8 @@ void ParticleSystem::apply_boundary_interactions(StepReport& report) {
   report.captured = mark_captured(problem_.rows, lambda_, phi_, contact_tolerance(), store_.state(),
                                   store_.velocity());
   report.escaped = mark_escaped(planes_, store_.position(), store_.state());
+  if (faces_ != nullptr)
+    report.escaped += faces_->mark_escaped(store_.position(), store_.radius(), store_.state());
   store_.remove_state(ParticleState::escaped);
   total_captured_ += report.captured;
   total_escaped_ += report.escaped;
