@@ -23,6 +23,11 @@ add_library(frazil_coupling
   column_sums.cpp
   filter_case_params.cpp
   filter_case.cpp
+  closest_point.cpp
+  face_box_grid.cpp
+  mesh_boundary_faces.cpp
+  collapse_to_plane.cpp
+  particle_boundaries.cpp
 )
 target_link_libraries(frazil_coupling PUBLIC frazil_core frazil_mesh frazil_fluid frazil_mls frazil_particles
                       PRIVATE frazil_options)
