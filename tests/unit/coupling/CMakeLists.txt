@@ -18,3 +18,5 @@ frazil_add_test(NAME test_coupling_closest_point LABEL unit
   SOURCES test_coupling_closest_point.cpp LIBS frazil_coupling)
 frazil_add_test(NAME test_coupling_mesh_boundary_faces LABEL unit
   SOURCES test_coupling_mesh_boundary_faces.cpp LIBS frazil_coupling frazil_mesh_gmsh)
+frazil_add_test(NAME test_coupling_particle_boundaries LABEL unit
+  SOURCES test_coupling_particle_boundaries.cpp LIBS frazil_coupling frazil_mesh_gmsh)
