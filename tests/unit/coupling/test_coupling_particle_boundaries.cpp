@@ -57,45 +57,50 @@ std::vector<ParticleRule> channel_rules(Real H) {
 
 TEST(ParticleBoundaries, ChannelGivesTheFilterCasePlanes) {
   const Real L = 0.1, H = 0.025;
-  for (const bool triangles : {false, true}) {
-    for (const Real grading : {1.0, 3.0}) {
-      const mesh::Mesh m = mesh::make_channel_2d({L, H, 40, 10, grading, triangles, 0.05});
-      const ParticleBoundaries b = build_particle_boundaries(m, channel_rules(H));
-      EXPECT_EQ(b.faces, nullptr);
-      // The filter case takes the filter's x from its first face.
-      const Real filter_x = m.face_centroid(m.face_zones()[0].faces[0]).x();
-      EXPECT_NEAR(filter_x, 0.05, 1e-15);
-      const std::vector<Plane> want = hand_planes(L, H, filter_x);
-      ASSERT_EQ(b.planes.size(), want.size());
-      for (std::size_t k = 0; k < want.size(); ++k) {
-        EXPECT_EQ(b.planes[k].name, want[k].name);
-        EXPECT_EQ(b.planes[k].interaction, want[k].interaction);
-        EXPECT_EQ(b.planes[k].normal, want[k].normal) << want[k].name;  // exactly
-      }
-      EXPECT_EQ(b.planes[0].point.y(), 0.0);
-      EXPECT_EQ(b.planes[1].point.y(), H);
-      EXPECT_EQ(b.planes[2].point.x(), filter_x);
-      EXPECT_EQ(b.planes[3].point.x(), 0.0);
-      EXPECT_EQ(b.planes[4].point.x(), L);
-      // Bit-identical distances, in and around the domain.
-      std::mt19937_64 rng(5);
-      std::uniform_real_distribution<Real> ux(-0.2 * L, 1.2 * L), uy(-0.2 * H, 1.2 * H);
-      for (int t = 0; t < 10000; ++t) {
-        const Vec3 x(ux(rng), uy(rng), 0);
-        for (std::size_t k = 0; k < want.size(); ++k)
-          ASSERT_EQ(particles::plane_distance(b.planes[k], x),
-                    particles::plane_distance(want[k], x))
-              << want[k].name << " at " << x.transpose();
-      }
-      // Parts in rule order: inlet, outlet, bottom, top, filter → planes 3, 4, 0, 1, 2.
-      ASSERT_EQ(b.parts.size(), 5u);
-      const Index plane_of_rule[5] = {3, 4, 0, 1, 2};
-      for (int i = 0; i < 5; ++i) {
-        EXPECT_EQ(b.parts[i].name, channel_rules(H)[i].name);
-        ASSERT_EQ(b.parts[i].planes.size(), 1u);
-        EXPECT_EQ(b.parts[i].planes[0], plane_of_rule[i]);
-        EXPECT_TRUE(b.parts[i].faces.empty());
-      }
+  struct Grid {
+    Index nx, ny;
+    Real grading;
+    bool triangles;
+  };
+  // The demo case's 100 x 25 quads (cases/filter2d), graded and triangle variants.
+  for (const Grid grid : {Grid{100, 25, 1.0, false}, Grid{40, 10, 3.0, false},
+                          Grid{40, 10, 1.0, true}, Grid{30, 7, 0.3, true}}) {
+    const mesh::Mesh m =
+        mesh::make_channel_2d({L, H, grid.nx, grid.ny, grid.grading, grid.triangles, 0.05});
+    const ParticleBoundaries b = build_particle_boundaries(m, channel_rules(H));
+    EXPECT_EQ(b.faces, nullptr);
+    // The filter case takes the filter's x from its first face.
+    const Real filter_x = m.face_centroid(m.face_zones()[0].faces[0]).x();
+    EXPECT_NEAR(filter_x, 0.05, 1e-15);
+    const std::vector<Plane> want = hand_planes(L, H, filter_x);
+    ASSERT_EQ(b.planes.size(), want.size());
+    for (std::size_t k = 0; k < want.size(); ++k) {
+      EXPECT_EQ(b.planes[k].name, want[k].name);
+      EXPECT_EQ(b.planes[k].interaction, want[k].interaction);
+      EXPECT_EQ(b.planes[k].normal, want[k].normal) << want[k].name;  // exactly
+    }
+    EXPECT_EQ(b.planes[0].point.y(), 0.0);
+    EXPECT_EQ(b.planes[1].point.y(), H);
+    EXPECT_EQ(b.planes[2].point.x(), filter_x);
+    EXPECT_EQ(b.planes[3].point.x(), 0.0);
+    EXPECT_EQ(b.planes[4].point.x(), L);
+    // Bit-identical distances, in and around the domain.
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<Real> ux(-0.2 * L, 1.2 * L), uy(-0.2 * H, 1.2 * H);
+    for (int t = 0; t < 10000; ++t) {
+      const Vec3 x(ux(rng), uy(rng), 0);
+      for (std::size_t k = 0; k < want.size(); ++k)
+        ASSERT_EQ(particles::plane_distance(b.planes[k], x), particles::plane_distance(want[k], x))
+            << want[k].name << " at " << x.transpose();
+    }
+    // Parts in rule order: inlet, outlet, bottom, top, filter → planes 3, 4, 0, 1, 2.
+    ASSERT_EQ(b.parts.size(), 5u);
+    const Index plane_of_rule[5] = {3, 4, 0, 1, 2};
+    for (int i = 0; i < 5; ++i) {
+      EXPECT_EQ(b.parts[i].name, channel_rules(H)[i].name);
+      ASSERT_EQ(b.parts[i].planes.size(), 1u);
+      EXPECT_EQ(b.parts[i].planes[0], plane_of_rule[i]);
+      EXPECT_TRUE(b.parts[i].faces.empty());
     }
   }
 }
