@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "core/error.hpp"
+#include "coupling/closest_point.hpp"
 
 namespace frazil::coupling {
 
@@ -20,44 +20,6 @@ std::vector<Vec3> face_centroids(const mesh::Mesh& mesh, std::span<const Index> 
 
 }  // namespace
 
-Real point_segment_distance2(const Vec3& x, const Vec3& a, const Vec3& b) {
-  const Vec3 ab = b - a;
-  const Real len2 = ab.squaredNorm();
-  const Real t = len2 > 0 ? std::clamp((x - a).dot(ab) / len2, Real(0), Real(1)) : Real(0);
-  return (x - (a + t * ab)).squaredNorm();
-}
-
-Real point_triangle_distance2(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c) {
-  // Ericson §5.1.5: the Voronoi region of x among the triangle's vertices, edges and face.
-  const Vec3 ab = b - a, ac = c - a, ap = x - a;
-  const Real d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return ap.squaredNorm();  // vertex a
-  const Vec3 bp = x - b;
-  const Real d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return bp.squaredNorm();  // vertex b
-  const Real vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) {  // edge ab
-    const Real v = d1 / (d1 - d3);
-    return (x - (a + v * ab)).squaredNorm();
-  }
-  const Vec3 cp = x - c;
-  const Real d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return cp.squaredNorm();  // vertex c
-  const Real vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) {  // edge ac
-    const Real w = d2 / (d2 - d6);
-    return (x - (a + w * ac)).squaredNorm();
-  }
-  const Real va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {  // edge bc
-    const Real w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return (x - (b + w * (c - b))).squaredNorm();
-  }
-  const Real denom = 1 / (va + vb + vc);  // inside the face
-  const Real v = vb * denom, w = vc * denom;
-  return (x - (a + v * ab + w * ac)).squaredNorm();
-}
-
 ZoneFaceLocator::ZoneFaceLocator(const mesh::Mesh& mesh, std::span<const Index> faces)
     : mesh_(&mesh),
       faces_(faces.begin(), faces.end()),
@@ -70,18 +32,10 @@ ZoneFaceLocator::ZoneFaceLocator(const mesh::Mesh& mesh, std::span<const Index> 
 
 Real ZoneFaceLocator::distance2(Index slot, const Vec3& x) const {
   const auto pts = mesh_->face_points(faces_[slot]);
-  const auto& xs = mesh_->points();
-  if (mesh_->dim() == 2) return point_segment_distance2(x, xs[pts[0]], xs[pts[1]]);
-  Vec3 centre = Vec3::Zero();
-  for (const Index p : pts) centre += xs[p];
-  centre /= static_cast<Real>(pts.size());
-  Real best = std::numeric_limits<Real>::infinity();
-  for (std::size_t k = 0; k < pts.size(); ++k) {
-    const Vec3& a = xs[pts[k]];
-    const Vec3& b = xs[pts[(k + 1) % pts.size()]];
-    best = std::min(best, point_triangle_distance2(x, centre, a, b));
-  }
-  return best;
+  std::vector<Vec3> points;
+  points.reserve(pts.size());
+  for (const Index p : pts) points.push_back(mesh_->points()[p]);
+  return (x - closest_point_on_face(x, points)).squaredNorm();
 }
 
 Index ZoneFaceLocator::nearest(const Vec3& x) const {

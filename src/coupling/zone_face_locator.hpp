@@ -1,10 +1,9 @@
 #pragma once
 // The face of a face zone nearest to a point: the face that holds the zone's closest point to
-// x, i.e. the face on which x projects. The distance to a face is exact: to the segment in 2D;
-// in 3D to the fan of triangles around the mean of the face's points, the decomposition the
-// mesh's own geometry uses (mesh.hpp), by the closest point on a triangle of Ericson,
-// Real-Time Collision Detection (2005) §5.1.5. For a flat zone the nearest face is the one
-// containing the foot of x on the plane (|x - y|^2 = h^2 + in-plane distance^2).
+// x, i.e. the face on which x projects. The distance to a face is exact: to its closest point
+// (closest_point.hpp: the segment in 2D, the mesh's triangle fan in 3D). For a flat zone the
+// nearest face is the one containing the foot of x on the plane (|x - y|^2 = h^2 + in-plane
+// distance^2).
 //
 // Search: a kd-tree over the face centroids gives a first face g at distance d_g; the nearest
 // face lies within d_g + R of x by its centroid (R the largest distance from a face centroid to
@@ -20,10 +19,6 @@
 #include "mls/point_index.hpp"
 
 namespace frazil::coupling {
-
-// Squared distance from x to the triangle (a, b, c) and to the segment (a, b).
-Real point_triangle_distance2(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c);
-Real point_segment_distance2(const Vec3& x, const Vec3& a, const Vec3& b);
 
 class ZoneFaceLocator {
  public:

@@ -1,8 +1,8 @@
-// The nearest face of a face zone (coupling/zone_face_locator.hpp): the point-triangle distance
-// in each of the seven Voronoi regions of a triangle and the point-segment distance against
-// their closed forms; on a flat zone the nearest face is the one holding the point's foot on the
-// zone plane, found here independently (the y-range of an edge in 2D, barycentric coordinates in
-// the triangles of a tetrahedral box in 3D) for points on both sides and far from the plane.
+// The nearest face of a face zone (coupling/zone_face_locator.hpp; its distances are those of
+// closest_point.hpp, tested in test_coupling_closest_point.cpp): on a flat zone the nearest face
+// is the one holding the point's foot on the zone plane, found here independently (the y-range of
+// an edge in 2D, barycentric coordinates in the triangles of a tetrahedral box in 3D) for points on
+// both sides and far from the plane.
 #include "coupling/zone_face_locator.hpp"
 
 #include <gtest/gtest.h>
@@ -13,35 +13,6 @@
 
 namespace frazil::coupling {
 namespace {
-
-TEST(ZoneFaceLocator, PointTriangleDistanceInEveryRegion) {
-  const Vec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
-  struct Case {
-    Vec3 x;
-    Real d2;
-  };
-  const Case cases[] = {
-      {Vec3(0.2, 0.3, 0.5), 0.25},    // above the face
-      {Vec3(-1, -1, 0.5), 2.25},      // vertex a
-      {Vec3(2, -1, 0), 2.0},          // vertex b
-      {Vec3(-0.5, 2, 0), 1.25},       // vertex c
-      {Vec3(0.5, -2, 1), 5.0},        // edge ab
-      {Vec3(-3, 0.5, 0), 9.0},        // edge ac
-      {Vec3(1, 1, 0), 0.5},           // edge bc: (1 + 1 - 1)^2 / 2
-      {Vec3(0.7, 0.7, -2), 0.08 + 4}  // edge bc, below: (0.4)^2 / 2 + 2^2
-  };
-  for (const Case& k : cases) {
-    EXPECT_NEAR(point_triangle_distance2(k.x, a, b, c), k.d2, 1e-14) << k.x.transpose();
-    EXPECT_NEAR(point_triangle_distance2(k.x, b, c, a), k.d2, 1e-14) << k.x.transpose();
-  }
-}
-
-TEST(ZoneFaceLocator, PointSegmentDistance) {
-  const Vec3 a(0, 0, 0), b(2, 0, 0);
-  EXPECT_DOUBLE_EQ(point_segment_distance2(Vec3(1, 1, 0), a, b), 1.0);
-  EXPECT_DOUBLE_EQ(point_segment_distance2(Vec3(3, 1, 0), a, b), 2.0);
-  EXPECT_DOUBLE_EQ(point_segment_distance2(Vec3(-1, 0, 0), a, b), 1.0);
-}
 
 TEST(ZoneFaceLocator, TheEdgeHoldingTheFootInAGradedChannel) {
   const mesh::Mesh m = mesh::make_channel_2d({0.02, 0.01, 20, 10, 3.0, false, 0.01});
