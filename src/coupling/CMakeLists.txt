@@ -8,6 +8,8 @@ add_library(frazil_coupling
   mls_interpolation.cpp
   drag_adapter.cpp
   momentum_exchange.cpp
+  mass_flow_table.cpp
+  injection_site.cpp
   injection.cpp
   coupled_fluid_provider.cpp
   particle_id_map.cpp

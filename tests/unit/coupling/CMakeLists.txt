@@ -14,3 +14,5 @@ frazil_add_test(NAME test_coupling_particle_id_map LABEL unit
   SOURCES test_coupling_particle_id_map.cpp LIBS frazil_coupling)
 frazil_add_test(NAME test_coupling_column_sums LABEL unit
   SOURCES test_coupling_column_sums.cpp LIBS frazil_coupling)
+frazil_add_test(NAME test_coupling_injection_site LABEL unit
+  SOURCES test_coupling_injection_site.cpp LIBS frazil_coupling frazil_mesh_gmsh)
