@@ -9,7 +9,7 @@ namespace frazil::coupling {
 
 CoupledSystem::CoupledSystem(const mesh::Mesh& mesh, fluid::FluidSolver& fluid,
                              particles::ParticleSystem& particles, const CouplingParams& params,
-                             std::optional<InjectionParams> injection)
+                             std::vector<InjectionParams> injections)
     : mesh_(&mesh),
       fluid_(&fluid),
       particles_(&particles),
@@ -17,8 +17,7 @@ CoupledSystem::CoupledSystem(const mesh::Mesh& mesh, fluid::FluidSolver& fluid,
       locator_(mesh),
       interp_(mesh, params.interpolation),
       exchange_(mesh),
-      provider_(locator_, interp_, fluid.params().density, fluid.params().viscosity),
-      injection_(injection) {
+      provider_(locator_, interp_, fluid.params().density, fluid.params().viscosity) {
   params_.validate();
   // The MLS interpolator (interpolation.hpp) reads the cell values as centroid values and
   // anchors on them; at fluid.order >= 2 they are cell averages (the k-exact averaged basis of
@@ -47,7 +46,12 @@ CoupledSystem::CoupledSystem(const mesh::Mesh& mesh, fluid::FluidSolver& fluid,
   if (fluid.params().order == 1 && fluid.params().algorithm != "simplec")
     fluid.set_cell_velocity_from_fluxes(true);
   deposition_ = std::make_unique<SolidFraction>(mesh, locator_, params_.deposition);
-  if (injection_) injector_ = std::make_unique<Injector>(*injection_, mesh.dim());
+  for (std::size_t k = 0; k < injections.size(); ++k) {
+    for (std::size_t j = 0; j < k; ++j)
+      if (!injections[k].name.empty() && injections[k].name == injections[j].name)
+        throw InputError("coupling: two injectors are named '" + injections[k].name + "'");
+    injectors_.emplace_back(injections[k], InjectionSite(mesh, injections[k].patch));
+  }
   density_fluid_ = fluid.params().density;
   mu_fluid_ = fluid.params().viscosity;
   const auto n = static_cast<std::size_t>(mesh.n_cells());

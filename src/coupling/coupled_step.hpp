@@ -5,8 +5,9 @@
 //
 //   sort by cell          particles re-sorted by cell every reorder_interval steps
 //   locate                host cells of the particles (mesh point-locator walk)
-//   inject                new particles at the inlet (injection.hpp), velocity = local fluid
-//                         velocity; removal at escape planes happens in the particle step
+//   inject                new particles through the injectors' patches (injection.hpp), each
+//                         injector in turn, fed by its own patch's inflow; velocity = local
+//                         fluid velocity; removal at escape planes happens in the particle step
 //   deposit               solid fraction and weights w_pc (solid_fraction.hpp)
 //   closures              closure alpha (2D->3D mapping), mixture viscosity, porous sink
 //                         (paper mode); fluid sampled at the particles, k_p and c~_p
@@ -70,10 +71,12 @@ struct CoupledStepReport {
 
 class CoupledSystem {
  public:
-  // fluid, particles and mesh must outlive the system. Injection is optional.
+  // fluid, particles and mesh must outlive the system. Injectors: none, one or several, each on
+  // its own patch with its own generator and budget, called in this order every step.
+  // InputError if two injectors have the same non-empty name, or from an injector's checks.
   CoupledSystem(const mesh::Mesh& mesh, fluid::FluidSolver& fluid,
                 particles::ParticleSystem& particles, const CouplingParams& params,
-                std::optional<InjectionParams> injection = std::nullopt);
+                std::vector<InjectionParams> injections = {});
   ~CoupledSystem();
 
   CoupledStepReport step(Real dt);
@@ -85,6 +88,8 @@ class CoupledSystem {
   const VelocityInterpolator& interpolator() const { return interp_; }
   const mesh::PointLocator& locator() const { return locator_; }
   Index injected() const { return injected_; }
+  // The injectors, in the order given.
+  const std::vector<Injector>& injectors() const { return injectors_; }
   Index escaped() const { return particles_->total_escaped(); }
   const CouplingParams& params() const { return params_; }
   // Particle ids <-> store positions, in step with the store at the end of each step.
@@ -106,7 +111,8 @@ class CoupledSystem {
   // id the host cell, the drag impulse of the last step (the lagged J*) and the contact flag;
   // the total pressure gradient the particles see; the paper mode's sink coefficients (kept
   // while no particle is in the domain); the exchange's owed impulse and balance; the
-  // injector; the counts. The fluid and the particles are restored on their own.
+  // injectors (one state each, in order); the counts. The fluid and the particles are restored
+  // on their own.
   struct CarriedState {
     std::vector<Index> host_by_id;
     std::vector<Vec3> drag_impulse_by_id;
@@ -115,15 +121,15 @@ class CoupledSystem {
     std::vector<Real> inv_permeability, forchheimer;
     std::vector<Vec3> owed_impulse;
     ExchangeBalance balance;
-    std::optional<Injector::State> injector;
+    std::vector<Injector::State> injectors;
     Index injected = 0, adapter_failures = 0;
     long steps = 0;
   };
   CarriedState carried_state() const;
   // Continues from carried_state() of an earlier run, once the fluid and the particles have
   // been restored (the id map is read from the store, the interpolator from the fluid's
-  // velocity). InputError naming the array of a wrong size, or an injector state given to a
-  // system without injection (or the reverse).
+  // velocity). InputError naming the array of a wrong size, or the counts of injector states
+  // and injectors when they differ.
   void restore(const CarriedState& state);
 
  private:
@@ -157,8 +163,7 @@ class CoupledSystem {
   std::unique_ptr<SolidFraction> deposition_;
   MomentumExchange exchange_;
   CoupledFluidProvider provider_;
-  std::unique_ptr<Injector> injector_;
-  std::optional<InjectionParams> injection_;
+  std::vector<Injector> injectors_;
   Real density_fluid_ = 0, mu_fluid_ = 0;
   // cell fields
   std::vector<Real> alpha_closure_, mu_field_, inv_k_, forch_;

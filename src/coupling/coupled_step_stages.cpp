@@ -37,20 +37,20 @@ void CoupledSystem::locate() {
   }
 }
 
-// New particles at the inlet for the fed volume of this step (injection.hpp).
+// New particles from each injector in turn, for the volume fed through its patch this step
+// (injection.hpp); a later injector avoids the particles of the earlier ones.
 void CoupledSystem::inject(Real dt, CoupledStepReport& r) {
-  if (!injector_) return;
-  const InjectionParams& ip = *injection_;
-  // Fed volume rate: the inlet flux (m^3/s, m^2/s per unit depth in 2D).
-  Real q = 0;
-  for (const mesh::Patch& patch : mesh_->patches())
-    if (patch.kind == mesh::PatchKind::inlet) q += -fluid_->flow_rate(patch.name);
-  const auto& st = particles_->store();
-  const std::vector<NewParticle> add =
-      injector_->inject(fluid_->time(), dt, q, st.position(), st.radius());
-  const Real rho_eff = particles::effective_density(ip.ice_density, density_fluid_, ip.porosity);
-  for (const NewParticle& np : add) add_particle(np.x, np.radius, rho_eff, ip.porosity);
-  r.injected_now = static_cast<Index>(add.size());
+  if (injectors_.empty()) return;
+  for (Injector& injector : injectors_) {
+    const InjectionParams& ip = injector.params();
+    const Real q = injector.site().inflow(*fluid_);  // m^3/s, m^2/s per unit depth in 2D
+    const auto& st = particles_->store();
+    const std::vector<NewParticle> add =
+        injector.inject(fluid_->time(), dt, q, st.position(), st.radius());
+    const Real rho_eff = particles::effective_density(ip.ice_density, density_fluid_, ip.porosity);
+    for (const NewParticle& np : add) add_particle(np.x, np.radius, rho_eff, ip.porosity);
+    r.injected_now += static_cast<Index>(add.size());
+  }
   locate();  // the new particles join the host cells and the id map
 }
 

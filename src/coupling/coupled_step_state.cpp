@@ -19,7 +19,7 @@ CoupledSystem::CarriedState CoupledSystem::carried_state() const {
   s.forchheimer = forch_;
   s.owed_impulse = exchange_.owed();
   s.balance = exchange_.balance();
-  if (injector_) s.injector = injector_->state();
+  for (const Injector& injector : injectors_) s.injectors.push_back(injector.state());
   s.injected = injected_;
   s.adapter_failures = adapter_failures_;
   s.steps = steps_;
@@ -40,9 +40,10 @@ void CoupledSystem::restore(const CarriedState& s) {
   const std::size_t by_id = s.host_by_id.size();
   if (s.drag_impulse_by_id.size() != by_id || s.contact_by_id.size() != by_id)
     throw InputError("coupling: restored arrays by particle id differ in size");
-  if (s.injector.has_value() != (injector_ != nullptr))
-    throw InputError(injector_ ? "coupling: no injector state to restore"
-                               : "coupling: an injector state, but this system injects nothing");
+  if (s.injectors.size() != injectors_.size())
+    throw InputError("coupling: " + std::to_string(s.injectors.size()) +
+                     " injector states to restore, but the case has " +
+                     std::to_string(injectors_.size()) + " injectors");
 
   host_by_id_ = s.host_by_id;
   j_by_id_ = s.drag_impulse_by_id;
@@ -51,7 +52,7 @@ void CoupledSystem::restore(const CarriedState& s) {
   inv_k_ = s.inv_permeability;
   forch_ = s.forchheimer;
   exchange_.restore(s.owed_impulse, s.balance);
-  if (injector_) injector_->restore(*s.injector);
+  for (std::size_t k = 0; k < injectors_.size(); ++k) injectors_[k].restore(s.injectors[k]);
   injected_ = s.injected;
   adapter_failures_ = s.adapter_failures;
   steps_ = s.steps;

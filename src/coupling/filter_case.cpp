@@ -129,11 +129,8 @@ FilterCaseResult run_filter_case(const FilterCaseParams& params,
   p.filter_x = filter_x;
   parts.planes() = channel_planes(p, filter_plane);
 
-  InjectionParams inj = params.injection;
-  inj.x0 = 0;
-  inj.cross_lo = Vec3(0, 0, 0);
-  inj.cross_hi = Vec3(0, params.height, 0);
-  CoupledSystem sys(mesh, fluid, parts, params.coupling, inj);
+  // One injector, on the channel's inlet patch (x = 0, across the height).
+  CoupledSystem sys(mesh, fluid, parts, params.coupling, {params.injection});
 
   FilterMonitor monitor(FilterProbe{&mesh, &fluid, &parts, &sys, filter_plane, filter_x,
                                     zone ? zone->name : "filter", params.dt});

@@ -25,10 +25,8 @@ fluid::FluidParams FilterCaseParams::default_fluid() {
 
 InjectionParams FilterCaseParams::default_injection() {
   InjectionParams p;  // 10 000 ppm ice, 917 kg/m^3, porosity 0.5, U[150, 250] um
-  p.x0 = 0;
-  p.cross_lo = Vec3(0, 0, 0);
-  p.cross_hi = Vec3(0, 0.025, 0);
-  p.slab_thickness = 1e-3;
+  p.patch = "inlet";  // the channel's inlet, x = 0
+  p.depth = 1e-3;     // particles start r + U(0, 1 mm) downstream of it
   return p;
 }
 
@@ -96,7 +94,7 @@ void FilterCaseParams::validate() const {
     fail("cells must be larger than the particles (paper): min cell size " + std::to_string(cell) +
          " m <= particle diameter " + std::to_string(2 * injection.r_max) + " m");
   coupling.validate();
-  injection.validate(2);
+  injection.validate();
   fluid::validate(fluid);
   if (filter_medium) {
     fluid::validate(*filter_medium, "filter.medium_");

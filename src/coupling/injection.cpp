@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "core/error.hpp"
+#include "coupling/mass_flow_table.hpp"
 #include "coupling/particle_measure.hpp"
 
 namespace frazil::coupling {
@@ -17,15 +20,24 @@ RadiusDistribution radius_distribution_from_name(std::string_view name) {
                    "'; valid: uniform, log_normal");
 }
 
-void InjectionParams::validate(int dim) const {
-  auto fail = [](const std::string& m) { throw InputError("coupling.injection: " + m); };
+std::string InjectionParams::what() const {
+  return name.empty() ? "coupling.injection" : "injector." + name;
+}
+
+void InjectionParams::validate() const {
+  auto fail = [&](const std::string& m) { throw InputError(what() + ": " + m); };
+  if (patch.empty()) fail("patch must name a boundary patch");
   if (concentration_ppm < 0 || concentration_ppm >= 1e6)
     fail("concentration_ppm must be in [0, 1e6)");
   if (mass_rate < 0) fail("mass_rate must be >= 0");
+  if (!mass_flow_time.empty() || !mass_flow.empty()) {
+    validate_mass_flow_table(mass_flow_time, mass_flow, what());
+    if (mass_rate > 0) fail("give mass_rate or the mass_flow table, not both");
+  }
   if (!(ice_density > 0)) fail("ice_density must be > 0");
   if (porosity < 0 || porosity >= 1) fail("porosity must be in [0, 1)");
   if (!(r_min > 0 && r_max >= r_min)) fail("radii must satisfy 0 < r_min <= r_max");
-  if (!(slab_thickness > 0)) fail("slab_thickness must be > 0");
+  if (!(depth > 0)) fail("depth must be > 0");
   if (max_attempts < 1) fail("max_attempts must be >= 1");
   if (distribution == RadiusDistribution::log_normal) {
     if (!(log_normal_median > 0 && log_normal_sigma > 0))
@@ -33,8 +45,6 @@ void InjectionParams::validate(int dim) const {
     if (!(log_normal_fraction_in_range() >= kMinLogNormalFractionInRange))
       fail("less than 5 % of the log-normal radius law lies in [r_min, r_max]");
   }
-  for (int i = 1; i < dim; ++i)
-    if (!(cross_hi[i] - cross_lo[i] > 2 * r_max)) fail("inlet narrower than a particle");
 }
 
 Real InjectionParams::log_normal_fraction_in_range() const {
@@ -44,9 +54,13 @@ Real InjectionParams::log_normal_fraction_in_range() const {
   return cdf(r_max) - cdf(r_min);
 }
 
-Injector::Injector(const InjectionParams& params, int dim)
-    : p_(params), dim_(dim), rng_(params.seed) {
-  p_.validate(dim);
+Injector::Injector(const InjectionParams& params, InjectionSite site)
+    : p_(params), site_(std::move(site)), dim_(site_.dim()), rng_(params.seed) {
+  p_.validate();
+  if (!(site_.slab_width() > 2 * p_.r_max))
+    throw InputError(
+        p_.what() + ": patch '" + site_.patch() + "' (" + std::to_string(site_.slab_width()) +
+        " m across) is narrower than a particle (" + std::to_string(2 * p_.r_max) + " m)");
   next_radius_ = draw_radius();
 }
 
@@ -60,7 +74,7 @@ Injector::State Injector::state() const {
 
 void Injector::restore(const State& s) {
   if (!rng_.restore(s.random))
-    throw InputError("coupling.injection: the random generator's state is not readable");
+    throw InputError(p_.what() + ": the random generator's state is not readable");
   budget_ = s.budget;
   next_radius_ = s.next_radius;
   ice_volume_ = s.ice_volume;
@@ -122,34 +136,42 @@ Real Injector::draw_radius() {
   }
   const Real f_lo = normal_cdf(z_lo), f_hi = normal_cdf(z_hi);
   if (!(f_hi > f_lo))
-    throw InputError(
-        "coupling.injection: the log-normal radius law has no representable mass in "
-        "[r_min, r_max]");
+    throw InputError(p_.what() +
+                     ": the log-normal radius law has no representable mass in [r_min, r_max]");
   const Real u = f_lo + (f_hi - f_lo) * rng_.uniform01();
   const Real z = u <= 0 ? z_lo : u >= 1 ? z_hi : std::clamp(normal_quantile(u), z_lo, z_hi);
   const Real r = std::exp(mu + sigma * (mirrored ? -z : z));
   return std::clamp(r, p_.r_min, p_.r_max);
 }
 
+Real Injector::ice_volume_due(Real t, Real dt, Real q) const {
+  if (!p_.mass_flow_time.empty())
+    return mass_flow_integral(p_.mass_flow_time, p_.mass_flow, t, t + dt) / p_.ice_density;
+  const Real ice_rate =
+      p_.mass_rate > 0 ? p_.mass_rate / p_.ice_density : p_.concentration_ppm * 1e-6 * q;
+  return ice_rate * dt;
+}
+
 std::vector<NewParticle> Injector::inject(Real t, Real dt, Real q, std::span<const Vec3> x,
                                           std::span<const Real> radius) {
   std::vector<NewParticle> out;
   if (t >= p_.stop_time) return out;
-  const Real ice_rate =
-      p_.mass_rate > 0 ? p_.mass_rate / p_.ice_density : p_.concentration_ppm * 1e-6 * q;
-  budget_ += ice_rate * dt;
-  // Nearby existing particles (inside the slab region, plus a margin).
-  const Real x_hi = p_.x0 + p_.slab_thickness + 4 * p_.r_max;
+  budget_ += ice_volume_due(t, dt, q);
+  // Existing particles that a new one can touch. A new particle lies within r + depth of the
+  // patch, so one at x_j overlaps it only if x_j lies within r_j + 2 r_max + depth; one r_max
+  // more is margin for rounding. The pruning changes no outcome, only the work.
+  const Real reach = p_.depth + 3 * p_.r_max;
   std::vector<Index> near;
   for (std::size_t i = 0; i < x.size(); ++i)
-    if (x[i][0] < x_hi) near.push_back(static_cast<Index>(i));
+    if (site_.near_patch(x[i], reach + radius[i])) near.push_back(static_cast<Index>(i));
   while (budget_ >= ice_measure(next_radius_)) {
     const Real r = next_radius_;
     bool placed = false;
     Vec3 pos = Vec3::Zero();
     for (int a = 0; a < p_.max_attempts && !placed; ++a) {
-      pos[0] = p_.x0 + r + rng_.uniform(0, p_.slab_thickness);
-      for (int i = 1; i < dim_; ++i) pos[i] = rng_.uniform(p_.cross_lo[i] + r, p_.cross_hi[i] - r);
+      const std::optional<Vec3> candidate = site_.sample(r, p_.depth, rng_);
+      if (!candidate) continue;  // too close to the patch's rim: a failed attempt
+      pos = *candidate;
       placed = true;
       for (Index j : near)
         if ((x[j] - pos).norm() < radius[j] + r) {
@@ -164,7 +186,7 @@ std::vector<NewParticle> Injector::inject(Real t, Real dt, Real q, std::span<con
     }
     if (!placed) {
       ++deferred_;
-      break;  // the slab is crowded: keep the budget for the next step
+      break;  // the patch is crowded: keep the budget for the next step
     }
     out.push_back({pos, r});
     budget_ -= ice_measure(r);

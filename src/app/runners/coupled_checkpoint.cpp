@@ -208,11 +208,14 @@ void add_coupling_records(io::CheckpointFile& c, const coupling::CoupledSystem& 
   c.add("coupling.balance", flat(std::vector<Vec3>{b.fluid_total, b.particle_total, b.owed,
                                                    b.fluid_step, b.particle_step}));
   c.add("coupling.counters", std::vector<std::int64_t>{s.injected, s.adapter_failures, s.steps});
-  if (s.injector) {
-    const coupling::Injector::State& i = *s.injector;
-    c.add_text("injection.random", i.random);
-    c.add("injection.volumes", std::vector<Real>{i.budget, i.next_radius, i.ice_volume});
-    c.add("injection.counters", std::vector<std::int64_t>{i.injected, i.deferred});
+  // One set of records per injector, injection.<k>.*, in the injectors' order.
+  for (std::size_t k = 0; k < s.injectors.size(); ++k) {
+    const coupling::Injector::State& i = s.injectors[k];
+    c.add_text(fmt::format("injection.{}.random", k), i.random);
+    c.add(fmt::format("injection.{}.volumes", k),
+          std::vector<Real>{i.budget, i.next_radius, i.ice_volume});
+    c.add(fmt::format("injection.{}.counters", k),
+          std::vector<std::int64_t>{i.injected, i.deferred});
   }
 }
 
@@ -232,17 +235,18 @@ void restore_coupling_records(const Records& r, std::size_t n_cells, coupling::C
   s.injected = static_cast<Index>(counters[0]);
   s.adapter_failures = static_cast<Index>(counters[1]);
   s.steps = static_cast<long>(counters[2]);
-  if (r.c.has("injection.random")) {
+  for (std::size_t k = 0; r.c.has(fmt::format("injection.{}.random", k)); ++k) {
     coupling::Injector::State i;
-    i.random = r.c.text("injection.random");
-    const std::vector<Real> volumes = r.reals("injection.volumes", 3);
+    i.random = r.c.text(fmt::format("injection.{}.random", k));
+    const std::vector<Real> volumes = r.reals(fmt::format("injection.{}.volumes", k).c_str(), 3);
     i.budget = volumes[0];
     i.next_radius = volumes[1];
     i.ice_volume = volumes[2];
-    const std::vector<std::int64_t> counts = r.ints("injection.counters", 2);
+    const std::vector<std::int64_t> counts =
+        r.ints(fmt::format("injection.{}.counters", k).c_str(), 2);
     i.injected = static_cast<Index>(counts[0]);
     i.deferred = static_cast<Index>(counts[1]);
-    s.injector = i;
+    s.injectors.push_back(i);
   }
   try {
     sys.restore(s);
@@ -319,6 +323,8 @@ std::string coupled_case_identity(const coupling::FilterCaseParams& p, const mes
   text += fmt::format("particles.buoyancy = {}\n", buoyancy_name(p.particles.buoyancy));
   text +=
       fmt::format("particles.solver = {}\n", particles::contact::solver_name(p.particles.solver));
+  text += "injection.injectors = 1\n";  // the case's one injector
+  text += fmt::format("injection.patch = {}\n", i.patch);
   text +=
       fmt::format("injection.radius_distribution = {}\n", radius_distribution_name(i.distribution));
   text += fmt::format("injection.radii = [{}, {}] m\n", i.r_min, i.r_max);

@@ -16,3 +16,5 @@ frazil_add_test(NAME test_coupling_column_sums LABEL unit
   SOURCES test_coupling_column_sums.cpp LIBS frazil_coupling)
 frazil_add_test(NAME test_coupling_injection_site LABEL unit
   SOURCES test_coupling_injection_site.cpp LIBS frazil_coupling frazil_mesh_gmsh)
+frazil_add_test(NAME test_coupling_injectors LABEL unit
+  SOURCES test_coupling_injectors.cpp LIBS frazil_coupling)

@@ -54,8 +54,7 @@ TEST_P(Balance, VolumeCountAndMomentum) {
   }
   InjectionParams ip;
   ip.concentration_ppm = 50000;
-  ip.cross_hi = Vec3(0, 0.005, 0);
-  CoupledSystem sys(m, fluid, ps, cp, ip);
+  CoupledSystem sys(m, fluid, ps, cp, {ip});
   Real max_owed_fraction = 0;
   for (int s = 0; s < 200; ++s) {
     const CoupledStepReport r = sys.step(1e-3);
