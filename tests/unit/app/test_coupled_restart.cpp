@@ -4,9 +4,10 @@
 // .vtp file, the final checkpoint; the figures and their data), in the consistent mode and in
 // the paper mode with a pump inlet, with particles injected, captured and in contact at the
 // checkpoint and the particles' re-sort by cell due in the first step after it; a checkpoint of
-// another coupled case or of the fluid solver is refused naming what differs, and a coupled
-// checkpoint is refused by the fluid solver; and a real `frazil run` stopped by SIGTERM exits
-// 143 with the command that continues it, which then ends as the uninterrupted run does.
+// another coupled case, with another number of injectors or of the fluid solver is refused
+// naming what differs, and a coupled checkpoint is refused by the fluid solver; and a real
+// `frazil run` stopped by SIGTERM exits 143 with the command that continues it, which then ends
+// as the uninterrupted run does.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -18,6 +19,7 @@
 #include <thread>
 
 #include "cli_harness.hpp"
+#include "core/error.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/checkpoint_folder.hpp"
 #include "render/csv_table.hpp"
@@ -162,6 +164,54 @@ TEST_F(CoupledRestart, RefusesACheckpointOfAnotherCaseAndAllowsNewEndAndOutput) 
       run(b, 15, {"output.every_steps=1", "output.vtk=false"}, {"--restart", b.string()});
   EXPECT_EQ(longer.exit_code, 0) << longer.err;
   EXPECT_EQ(testing::lines_of(b / "series.csv"), 16u);  // header + 15 steps
+}
+
+// The checkpoint's copy with a second injector: its records injection.1.* and the count in the
+// case identity.
+io::CheckpointFile with_a_second_injector(const io::CheckpointFile& c) {
+  io::CheckpointFile out;
+  for (const std::string& name : c.names()) {
+    if (name == "case.identity") {
+      std::string text = c.text(name);
+      const std::string one = "injection.injectors = 1\n";
+      const std::size_t at = text.find(one);
+      EXPECT_NE(at, std::string::npos) << text;
+      if (at != std::string::npos) text.replace(at, one.size(), "injection.injectors = 2\n");
+      out.add_text(name, text);
+      continue;
+    }
+    // The record's type: text, reals or integers, whichever reads.
+    const auto copy = [&](const std::string& to) {
+      try {
+        out.add(to, c.reals(name));
+      } catch (const InputError&) {
+        try {
+          out.add(to, c.integers(name));
+        } catch (const InputError&) {
+          out.add_text(to, c.text(name));
+        }
+      }
+    };
+    copy(name);
+    if (name.rfind("injection.0.", 0) == 0) copy("injection.1." + name.substr(12));
+  }
+  return out;
+}
+
+TEST_F(CoupledRestart, RefusesACheckpointWithAnotherNumberOfInjectors) {
+  const fs::path b = dir_ / "b";
+  ASSERT_EQ(run(b, 10, {"output.figures=false"}).exit_code, 0);
+  const fs::path file = io::checkpoint_path(b, 10);
+  const io::CheckpointFile c = io::CheckpointFile::read(file);
+  EXPECT_TRUE(c.has("injection.0.random"));
+  EXPECT_TRUE(c.has("injection.0.volumes"));
+  EXPECT_TRUE(c.has("injection.0.counters"));
+  EXPECT_FALSE(c.has("injection.1.random"));
+  with_a_second_injector(c).write(file);
+  const auto r = run(b, 20, {"output.figures=false"}, {"--restart", b.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("injection.injectors is 2 there, 1 here"), std::string::npos) << r.err;
+  EXPECT_EQ(testing::lines_of(b / "series.csv"), 11u);  // nothing was written
 }
 
 TEST_F(CoupledRestart, CheckpointsOfTheFluidAndTheCoupledSolverAreNotInterchangeable) {
