@@ -40,7 +40,7 @@ void CoupledSystem::locate() {
 // New particles from each injector in turn, for the volume fed through its patch this step
 // (injection.hpp); a later injector avoids the particles of the earlier ones.
 void CoupledSystem::inject(Real dt, CoupledStepReport& r) {
-  if (injectors_.empty()) return;
+  if (injectors_.empty()) return;  // the hosts are current: nothing to locate again
   for (Injector& injector : injectors_) {
     const InjectionParams& ip = injector.params();
     const Real q = injector.site().inflow(*fluid_);  // m^3/s, m^2/s per unit depth in 2D
