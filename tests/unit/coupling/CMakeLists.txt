@@ -24,3 +24,7 @@ frazil_add_test(NAME test_coupling_mesh_boundary_faces LABEL unit
   SOURCES test_coupling_mesh_boundary_faces.cpp LIBS frazil_coupling frazil_mesh_gmsh)
 frazil_add_test(NAME test_coupling_particle_boundaries LABEL unit
   SOURCES test_coupling_particle_boundaries.cpp LIBS frazil_coupling frazil_mesh_gmsh)
+frazil_add_test(NAME test_coupling_injection_site LABEL unit
+  SOURCES test_coupling_injection_site.cpp LIBS frazil_coupling frazil_mesh_gmsh)
+frazil_add_test(NAME test_coupling_injectors LABEL unit
+  SOURCES test_coupling_injectors.cpp LIBS frazil_coupling)
