@@ -16,6 +16,7 @@ add_library(frazil_app_lib
   run_settings.cpp
   runner_registry.cpp
   runners.cpp
+  runners/coupled.cpp
   runners/coupled_checkpoint.cpp
   runners/filter.cpp
   runners/fluid.cpp
@@ -27,11 +28,13 @@ add_library(frazil_app_lib
   setup/boundary_setup.cpp
   setup/fluid_setup.cpp
   setup/particle_setup.cpp
+  setup/coupled_setup.cpp
   monitors/monitor.cpp
   monitors/sampled_fields.cpp
   monitors/series_monitors.cpp
   monitors/line_monitor.cpp
   monitors/monitor_factory.cpp
+  monitors/deposit_monitor.cpp
   cli.cpp
   interrupt.cpp
   commands/common.cpp

@@ -35,6 +35,7 @@ void declare_filter(config::Schema& schema);
 void declare_boundary(config::Schema& schema);
 void declare_particles(config::Schema& schema);
 void declare_injection(config::Schema& schema);
+void declare_injector(config::Schema& schema);
 void declare_coupling(config::Schema& schema);
 void declare_initial(config::Schema& schema);
 void declare_zone(config::Schema& schema);
@@ -61,6 +62,7 @@ config::Schema build_case_schema() {
            &schema::declare_coupling,
            &schema::declare_boundary,
            &schema::declare_zone,
+           &schema::declare_injector,
            &schema::declare_monitor,
        }) {
     declare(result);

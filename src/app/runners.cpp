@@ -10,8 +10,8 @@ namespace frazil::app {
 
 std::unique_ptr<PreparedRun> prepare_fluid(const config::ResolvedConfig& config,
                                            const RunSettings& settings);
-std::unique_ptr<PreparedRun> prepare_filter(const config::ResolvedConfig& config,
-                                            const RunSettings& settings);
+std::unique_ptr<PreparedRun> prepare_coupled(const config::ResolvedConfig& config,
+                                             const RunSettings& settings);
 
 RunnerRegistry default_runners() {
   RunnerRegistry runners;
@@ -19,8 +19,9 @@ RunnerRegistry default_runners() {
               "the flow alone on any mesh: per-patch boundary conditions, face zones, monitors",
               Preparer(&prepare_fluid));
   runners.add("coupled",
-              "fluid and ice particles: the paper's 2D filter channel (Marechal et al. 2014, §4)",
-              Preparer(&prepare_filter));
+              "fluid and ice particles on any mesh: walls, filter zones, injectors on patches; "
+              "without [boundary] tables the paper's 2D filter channel (Marechal et al. 2014, §4)",
+              Preparer(&prepare_coupled));
   return runners;
 }
 

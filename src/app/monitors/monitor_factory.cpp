@@ -13,6 +13,7 @@ std::vector<std::unique_ptr<Monitor>> build_monitors(const config::ResolvedConfi
   std::vector<config::Diagnostic> problems;
   const expr::Constants constants = case_constants(config);
   for (const config::ResolvedTable& t : config.tables("monitor")) {
+    if (t.type() == "deposit") continue;  // the coupled set-up's (it needs the particles)
     t.mark_used();
     try {
       const std::string& type = t.type();

@@ -1,6 +1,7 @@
 // [boundary.<patch>]: one boundary condition per mesh patch, by the patch's own name
 // (src/fluid/boundary_conditions.hpp; set up in src/app/setup/boundary_setup.cpp). Values are
-// numbers or formulas of x, y, z (m) and t (s) (src/core/expression.hpp).
+// numbers or formulas of x, y, z (m) and t (s) (src/core/expression.hpp). `particles` is read by
+// the coupled solver only (src/app/setup/coupled_setup.cpp).
 #include "core/config_schema.hpp"
 
 namespace frazil::app::schema {
@@ -12,6 +13,13 @@ void declare_boundary(config::Schema& schema) {
       "[boundary.\"wall 2\"]); every patch needs exactly one. Vector values are [x, y, z] "
       "components, each a number or a formula of x, y, z (m) and t (s) in a string, e.g. "
       "\"4*0.3*y*(0.41-y)/0.41^2\"; `pi` is defined.");
+  family.common()
+      .enumeration("particles", {"escape", "block", "stick"})
+      .optional()
+      .doc(
+          "Coupled cases: what the patch does to the particles: escape (they leave through it), "
+          "block (a wall they rest against) or stick (they stay where they touch it). Default: "
+          "escape on inlets and outlets, block on walls, slip and symmetry patches.");
   auto inlet = family.type("velocity_inlet",
                            "Fixed velocity; the pressure has zero normal gradient. Give the "
                            "velocity vector, or a mean normal speed with a profile.");

@@ -1,17 +1,11 @@
 // [injection]: ice particles released at the inlet.
 // Defaults are the paper's set-up (Marechal et al. 2014 §4, references.md §14);
 // read into coupling::FilterCaseParams by src/app/runners/filter.cpp.
-#include "core/config_schema.hpp"
+#include "app/schema/release_keys.hpp"
 
 namespace frazil::app::schema {
 
-void declare_injection(config::Schema& schema) {
-  auto s = schema.section("injection", "Ice particles released at the inlet.");
-  s.real("concentration_ppm", "ppm")
-      .positive()
-      .max(1e5)
-      .default_value(10000.0)
-      .doc("Ice volume (1 - porosity) V_p per volume of fuel fed (the paper's 10 000 ppm).");
+void declare_release_keys(config::SectionBuilder& s) {
   s.real("ice_density", "kg/m^3").positive().default_value(917.0).doc("Density of ice.");
   s.real("porosity", "-")
       .min(0.0)
@@ -44,12 +38,22 @@ void declare_injection(config::Schema& schema) {
       .doc(
           "Standard deviation of ln r (the geometric standard deviation is exp(sigma); "
           "radius_distribution = \"log_normal\" only).");
-  s.integer("seed").non_negative().default_value(20140401).doc(
-      "Seed of the random positions and radii: the same seed gives the same run, bit for bit.");
   s.real("stop_time", "s")
       .positive()
       .optional()
       .doc("No injection after this time; default: inject for the whole run.");
+}
+
+void declare_injection(config::Schema& schema) {
+  auto s = schema.section("injection", "Ice particles released at the inlet.");
+  s.real("concentration_ppm", "ppm")
+      .positive()
+      .max(1e5)
+      .default_value(10000.0)
+      .doc("Ice volume (1 - porosity) V_p per volume of fuel fed (the paper's 10 000 ppm).");
+  declare_release_keys(s);
+  s.integer("seed").non_negative().default_value(20140401).doc(
+      "Seed of the random positions and radii: the same seed gives the same run, bit for bit.");
 }
 
 }  // namespace frazil::app::schema

@@ -106,6 +106,15 @@ void declare_monitor(config::Schema& schema) {
       .doc(
           "Compare the pressure after removing the difference of the means (closed domains, "
           "velocity boundary conditions everywhere).");
+
+  auto deposit = family.type(
+      "deposit",
+      "Coupled cases: the deposit on a filter zone, the particles it holds through contacts; "
+      "columns time, captured, captured_mass (kg; per unit depth in 2D), thickness_mean and "
+      "thickness_max (m, along the zone's upstream normal; the mean over the whole zone), "
+      "covered_fraction, solid_fraction, fuel_fraction (between and inside the particles), "
+      "pressure_difference (Pa, upstream minus downstream cells), zone_force (N).");
+  deposit.string("zone").non_empty().required().doc("The filter zone ([zone.<name>] type filter).");
 }
 
 }  // namespace frazil::app::schema

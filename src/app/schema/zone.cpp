@@ -1,5 +1,6 @@
 // [zone.<name>]: what an internal face zone of the mesh is for the fluid (a zone without a table
-// is an ordinary interior). porous_medium is the porous jump of src/fluid/porous_jump.hpp.
+// is an ordinary interior). porous_medium is the porous jump of src/fluid/porous_jump.hpp; a
+// filter (coupled cases, src/app/setup/coupled_setup.cpp) stops particles and may add that jump.
 #include "core/config_schema.hpp"
 
 namespace frazil::app::schema {
@@ -26,6 +27,30 @@ void declare_zone(config::Schema& schema) {
       .non_negative()
       .default_value(0.0)
       .doc("Forchheimer coefficient C2 (0: Darcy only).");
+
+  auto filter = family.type(
+      "filter",
+      "Coupled cases: a filter, screen or strainer on the zone's faces. It stops particles "
+      "(all of them, or those larger than a cut size) and is transparent to the fluid or adds "
+      "the clean medium's Darcy-Forchheimer jump, as a porous_medium zone.");
+  filter.enumeration("particles", {"ideal", "sieve"})
+      .default_value("ideal")
+      .doc("ideal: stops every particle; sieve: stops particles of diameter >= cut_diameter.");
+  filter.real("cut_diameter", "m")
+      .positive()
+      .optional()
+      .doc("Sieve: the smallest diameter stopped (the mesh opening).");
+  filter.enumeration("fluid", {"transparent", "porous_jump"})
+      .default_value("transparent")
+      .doc(
+          "transparent (the paper's ideal filter) or porous_jump: the clean medium's resistance "
+          "(permeability, thickness, inertial_resistance; fluid.order = 1 only).");
+  filter.real("permeability", "m^2").positive().optional().doc("porous_jump: permeability K.");
+  filter.real("thickness", "m").positive().optional().doc("porous_jump: thickness t.");
+  filter.real("inertial_resistance", "1/m")
+      .non_negative()
+      .optional()
+      .doc("porous_jump: Forchheimer coefficient C2 (default 0).");
 }
 
 }  // namespace frazil::app::schema

@@ -45,3 +45,7 @@ frazil_add_test(NAME test_app_divergence_stop LABEL unit
   SOURCES test_divergence_stop.cpp
   LIBS frazil_app_lib)
 target_compile_definitions(test_app_divergence_stop PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
+frazil_add_test(NAME test_app_coupled_any_mesh LABEL unit
+  SOURCES test_coupled_any_mesh.cpp
+  LIBS frazil_app_lib)
+target_compile_definitions(test_app_coupled_any_mesh PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")

@@ -1,0 +1,231 @@
+// solver = "coupled" on any mesh (setup/coupled_setup.hpp): the fluid and the ice particles on
+// the case's 2D or 3D mesh, particles held by its walls and filter zones, released by its
+// injectors. Writes the results folder:
+//   series.csv     one row per step (kCoupledSeriesColumns): time, the fluid's iterations and
+//                  residuals, the particle counts (injected = in_domain + escaped, checked every
+//                  step), the contact solver and the solid fraction
+//   monitors/      one CSV per [monitor.<name>]: the fluid's monitors (pressure differences and
+//                  flow rates of named patches, ...) and the deposits of the filter zones
+//   fields.pvd particles.pvd contacts.pvd   VTK every output.every_steps steps, at the figure
+//                  times and at the end
+//   figures/       2D: solid fraction, velocity and particles at the figure times; every
+//                  monitor's time series
+// The built-in filter channel without [boundary] tables runs as runners/filter.cpp has it.
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "app/interrupt.hpp"
+#include "app/monitors/deposit_monitor.hpp"
+#include "app/runner_registry.hpp"
+#include "app/runners/monitor_recorder.hpp"
+#include "app/runners/snapshot_output.hpp"
+#include "app/setup/coupled_setup.hpp"
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "core/series_writer.hpp"
+#include "coupling/coupled_step.hpp"
+#include "coupling/filter_case.hpp"
+#include "coupling/particle_boundaries.hpp"
+#include "coupling/stall_monitor.hpp"
+#include "coupling/zone_deposit.hpp"
+#include "particles/particle_system.hpp"
+#include "render/run_figures.hpp"
+
+namespace frazil::app {
+
+std::unique_ptr<PreparedRun> prepare_filter(const config::ResolvedConfig& config,
+                                            const RunSettings& settings);
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kCoupledSeriesColumns{
+    "time",         "outer_iterations",   "residual_u",
+    "residual_v",   "residual_w",         "residual_continuity",
+    "injected",     "in_domain",          "escaped",
+    "max_overlap",  "contact_iterations", "max_alpha",
+    "capped_cells", "substeps",           "momentum_balance_error"};
+
+void write_series_row(SeriesWriter& series, const coupling::CoupledStepReport& r, Index injected,
+                      Index in_domain, Index escaped) {
+  const std::vector<double> row{r.time,
+                                static_cast<double>(r.outer_iterations),
+                                r.residual_u,
+                                r.residual_v,
+                                r.residual_w,
+                                r.residual_continuity,
+                                static_cast<double>(injected),
+                                static_cast<double>(in_domain),
+                                static_cast<double>(escaped),
+                                r.max_overlap,
+                                static_cast<double>(r.contact_iterations),
+                                r.max_alpha,
+                                static_cast<double>(r.capped_cells),
+                                static_cast<double>(r.substeps),
+                                r.balance_error};
+  for (std::size_t k = 0; k < row.size(); ++k) series.set(k, row[k]);
+  series.end_row();
+}
+
+bool at_time(const std::vector<Real>& times, Real t, Real dt) {
+  return std::any_of(times.begin(), times.end(),
+                     [&](Real f) { return std::abs(f - t) <= 0.5 * dt; });
+}
+
+// The objects of a run, built from the set-up in the order they refer to each other.
+struct CoupledRun {
+  std::unique_ptr<fluid::FluidSolver> fluid;
+  std::unique_ptr<particles::ParticleSystem> particles;
+  coupling::ParticleBoundaries boundaries;
+  std::unique_ptr<coupling::CoupledSystem> coupled;
+  std::vector<DepositMonitor*> deposits;  // among setup.fluid.monitors
+};
+
+CoupledRun build_run(CoupledSetup& s, Real dt) {
+  CoupledRun r;
+  const mesh::Mesh& mesh = *s.fluid.mesh;
+  r.fluid = make_fluid_solver(s.fluid);
+  r.particles = std::make_unique<particles::ParticleSystem>(s.particles);
+  r.boundaries = coupling::build_particle_boundaries(mesh, s.particle_rules);
+  r.particles->planes() = r.boundaries.planes;
+  r.particles->set_boundary_faces(r.boundaries.faces.get());
+  r.coupled = std::make_unique<coupling::CoupledSystem>(mesh, *r.fluid, *r.particles, s.coupling,
+                                                        s.injectors);
+  for (const DepositMonitorSetup& d : s.deposits) {
+    const auto part =
+        std::find_if(r.boundaries.parts.begin(), r.boundaries.parts.end(),
+                     [&](const coupling::ParticleBoundaryPart& p) { return p.name == d.zone; });
+    const mesh::FaceZone* zone = nullptr;
+    for (const mesh::FaceZone& z : mesh.face_zones())
+      if (z.name == d.zone) zone = &z;
+    // The ice of the first injector (the injectors of one case release the same ice).
+    coupling::ZoneDepositParams params;
+    params.ice_density = s.injectors.front().ice_density;
+    coupling::ZoneDeposit deposit(mesh, *zone, coupling::ZoneContacts{part->planes, part->faces},
+                                  s.upstream_point, params);
+    auto monitor = std::make_unique<DepositMonitor>(d.name, d.every_steps, std::move(deposit),
+                                                    *r.particles, *r.coupled, dt, mesh.dim());
+    r.deposits.push_back(monitor.get());
+    s.fluid.monitors.push_back(std::move(monitor));
+  }
+  return r;
+}
+
+render::RunFigureOptions figure_options(const RunSettings& run, int dim) {
+  render::RunFigureOptions figures;
+  figures.figure.format = render::image_format_from_name(run.output.figure_format);
+  figures.figure.width_px = run.output.figure_width_px;
+  figures.figure.dpi = run.output.figure_dpi;
+  figures.case_name = run.case_info.name;
+  figures.flow_rate_unit = dim == 2 ? "m²/s" : "m³/s";
+  return figures;
+}
+
+void run_coupled(RunContext& context, CoupledSetup& s) {
+  const RunSettings& run = context.settings;
+  const TimeSettings& time = *s.fluid.time;
+  const Real dt = time.dt;
+  const long steps = step_count(time);
+  const mesh::Mesh& mesh = *s.fluid.mesh;
+  CoupledRun r = build_run(s, dt);
+  spdlog::info("particles: {} planes and {} mesh faces hold them", r.boundaries.planes.size(),
+               r.boundaries.faces ? r.boundaries.faces->n_faces() : Index{0});
+
+  SeriesWriter series(context.results / "series.csv", kCoupledSeriesColumns);
+  MonitorRecorder monitors(s.fluid.monitors, context.results, nullptr);
+  SnapshotOutput output(context.results);
+  coupling::StallMonitor stall(s.stall);
+  const InterruptHandler interrupts;
+  ProgressBar progress;
+  auto snapshot = [&](Real t, bool figure) {
+    auto timer = context.timers.scope("output");
+    const coupling::FilterSnapshot snap =
+        coupling::coupled_snapshot(t, mesh, *r.fluid, *r.particles, *r.coupled);
+    if (run.output.vtk) output.write_vtk(snap);
+    if (figure && run.output.figures && mesh.dim() == 2) output.write_figure_data(snap);
+  };
+
+  int signal = 0;
+  long done = 0;
+  Real t = r.fluid->time();
+  for (long n = 1; n <= steps; ++n) {
+    coupling::CoupledStepReport step;
+    {
+      auto timer = context.timers.scope("coupled step");
+      step = r.coupled->step(dt);
+    }
+    for (const auto& pump : s.fluid.pumps) pump->update(*r.fluid, dt);
+    t = step.time;
+    done = n;
+    const Index injected = r.coupled->injected(), escaped = r.coupled->escaped();
+    const Index in_domain = r.particles->store().size();
+    write_series_row(series, step, injected, in_domain, escaped);
+    if (injected != in_domain + escaped)
+      throw RunError(
+          fmt::format("step {} (t = {} s): particle count does not balance: {} "
+                      "injected, {} in the domain, {} escaped",
+                      n, t, injected, in_domain, escaped));
+    {
+      auto timer = context.timers.scope("monitors");
+      monitors.record(*r.fluid, n, t, n == steps);
+    }
+    try {
+      stall.check(step);
+    } catch (const RunError&) {
+      snapshot(t, false);  // the stalled state, for diagnosis; series.csv has this step
+      throw;
+    }
+    const bool figure = at_time(run.output.figure_times, t, dt);
+    signal = InterruptHandler::requested();
+    if (n % run.output.every_steps == 0 || figure || n == steps || signal != 0)
+      snapshot(t, figure || n == steps);
+    if (signal != 0) break;
+    progress.update(n, static_cast<double>(n) / static_cast<double>(steps));
+  }
+  progress.finish();
+  monitors.report(*r.fluid);
+  spdlog::info("coupled run: {} steps, {} injected, {} in the domain, {} escaped", done,
+               r.coupled->injected(), r.particles->store().size(), r.coupled->escaped());
+
+  if (run.output.figures) {
+    auto timer = context.timers.scope("figures");
+    const render::RunFigureOptions options = figure_options(run, mesh.dim());
+    std::size_t n = 0;
+    if (mesh.dim() == 2) n += render::redraw_figures(context.results, options).size();
+    n += monitors.draw(context.results / "figures", options.figure, false);
+    spdlog::info("figures: {} files in {}", n, (context.results / "figures").string());
+  }
+  if (signal != 0)
+    throw RunInterrupted(signal,
+                         fmt::format("interrupted by {} after step {} of {} (t = {:.6g} s); "
+                                     "checkpoints of coupled runs on any mesh are not written yet",
+                                     signal_name(signal), done, steps, t));
+}
+
+class PreparedCoupledRun : public PreparedRun {
+ public:
+  explicit PreparedCoupledRun(CoupledSetup setup) : setup_(std::move(setup)) {}
+  std::string summary() const override { return setup_.summary(); }
+  void run(RunContext& context) override { run_coupled(context, setup_); }
+
+ private:
+  CoupledSetup setup_;
+};
+
+}  // namespace
+
+std::unique_ptr<PreparedRun> prepare_coupled(const config::ResolvedConfig& config,
+                                             const RunSettings& settings) {
+  if (!is_coupled_case_on_any_mesh(config)) return prepare_filter(config, settings);
+  refuse_checkpoints(config, settings.checkpoint,
+                     "not written yet by coupled runs on any mesh (the built-in filter channel "
+                     "writes them)");
+  return std::make_unique<PreparedCoupledRun>(build_coupled_setup(config, settings));
+}
+
+}  // namespace frazil::app

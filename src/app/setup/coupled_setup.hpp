@@ -1,0 +1,61 @@
+#pragma once
+// The whole set-up of a coupled case on any mesh (solver = "coupled" with [boundary.<patch>]
+// tables; docs/notes/coupled-any-mesh.md), built from the resolved case before anything runs so
+// that `frazil check` and `frazil run` find the same problems: the fluid's set-up (fluid_setup.hpp:
+// mesh, [fluid], [time], boundary conditions, [initial], zones, fluid monitors), what each patch
+// and filter zone does to the particles ([boundary.<patch>] particles, [zone.<name>] type filter),
+// the injectors ([injector.<name>]), the particle and coupling models ([particles], [coupling])
+// and the deposit monitors ([monitor.<name>] type deposit).
+//
+// The built-in channel without [boundary] tables is the filter case of runners/filter.cpp.
+
+#include <string>
+#include <vector>
+
+#include "app/run_settings.hpp"
+#include "app/setup/fluid_setup.hpp"
+#include "core/resolved_config.hpp"
+#include "coupling/coupling_params.hpp"
+#include "coupling/injection.hpp"
+#include "coupling/particle_boundaries.hpp"
+#include "coupling/stall_monitor.hpp"
+#include "particles/particle_system_config.hpp"
+
+namespace frazil::app {
+
+struct FilterZoneSetup {
+  std::string name;          // the mesh's face zone
+  Real cut_diameter = 0;     // sieve; 0: ideal (stops every particle)
+  bool porous_jump = false;  // the medium's resistance is one of fluid.porous_zones
+};
+
+struct DepositMonitorSetup {
+  std::string name;  // monitors/<name>.csv
+  std::string zone;  // a filter zone
+  std::int64_t every_steps = 1;
+};
+
+struct CoupledSetup {
+  FluidSetup fluid;  // fluid.params carry the coupling mode's choices
+  std::vector<coupling::ParticleRule> particle_rules;  // one per patch, then one per filter
+  std::vector<FilterZoneSetup> filters;
+  std::vector<coupling::InjectionParams> injectors;
+  particles::ParticleSystemConfig particles;
+  coupling::CouplingParams coupling;
+  coupling::StallLimits stall;
+  std::vector<DepositMonitorSetup> deposits;
+  // A point on the particles' side of the filters: the centroid of the first injector's patch.
+  Vec3 upstream_point = Vec3::Zero();
+  std::vector<std::string> warnings;  // for the summary (frazil check, the log)
+
+  std::string summary() const;
+};
+
+// A coupled case that describes its mesh's patches ([boundary.<patch>] tables) rather than the
+// built-in filter channel.
+bool is_coupled_case_on_any_mesh(const config::ResolvedConfig& config);
+
+// Throws InputError (config::CaseError listing every problem it can find at once).
+CoupledSetup build_coupled_setup(const config::ResolvedConfig& config, const RunSettings& run);
+
+}  // namespace frazil::app

@@ -1,0 +1,181 @@
+// The coupled solver on any mesh (src/app/runners/coupled.cpp, setup/coupled_setup.hpp):
+// - the paper's channel given through named patches, a filter zone and an injector
+//   (cases/filter2d/case_any_mesh.toml) moves its particles exactly as the built-in filter case
+//   (cases/filter2d/case.toml) does: the counts, the contact solver, the fluid's iterations and
+//   residuals of every step are the same numbers, and so are the deposit's count and the
+//   pressure drop and flow rate of the named-patch monitors;
+// - `frazil check` finds the case's mistakes before a run: an injector on a patch the mesh does
+//   not have, a deposit monitor on a zone that is not a filter, particles too large for the
+//   cells, a sieve without its cut diameter.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "app/runner_registry.hpp"
+#include "cli_harness.hpp"
+#include "render/csv_table.hpp"
+
+namespace frazil::app {
+namespace {
+
+namespace fs = std::filesystem;
+using render::CsvTable;
+
+const std::string kCases = std::string(FRAZIL_SOURCE_DIR) + "/cases/";
+
+std::vector<double> values(const CsvTable& table, const char* column) {
+  const auto c = table.column(column);
+  return {c.begin(), c.end()};
+}
+
+// The channel of cli_harness.hpp's tiny_filter_run: 2 cm x 1 cm, 20 x 10 cells, filter at 1 cm,
+// at 50 000 ppm so that a deposit forms within the run.
+std::vector<std::string> shrunk(const std::string& kase, const fs::path& out, int steps,
+                                const std::string& ppm_key) {
+  return {"run",   kase,
+          "--out", out.string(),
+          "--set", "mesh.length=0.02",
+          "--set", "mesh.height=0.01",
+          "--set", "mesh.filter_x=0.01",
+          "--set", "mesh.nx=20",
+          "--set", "mesh.ny=10",
+          "--set", "time.steps=" + std::to_string(steps),
+          "--set", ppm_key + "=50000",
+          "--set", "output.vtk=false",
+          "--set", "output.figures=false"};
+}
+
+class CoupledAnyMesh : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("frazil_coupled_any_mesh_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(CoupledAnyMesh, TheChannelMovesItsParticlesAsTheFilterCase) {
+  constexpr int kSteps = 160;  // the first particles reach the filter after about 100 steps
+  const fs::path old_run = dir_ / "filter_case", new_run = dir_ / "any_mesh";
+  const testing::CliResult a = testing::run_in_process(
+      shrunk(kCases + "filter2d/case.toml", old_run, kSteps, "injection.concentration_ppm"),
+      default_runners());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const testing::CliResult b =
+      testing::run_in_process(shrunk(kCases + "filter2d/case_any_mesh.toml", new_run, kSteps,
+                                     "injector.ice.concentration_ppm"),
+                              default_runners());
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+
+  const CsvTable old_series = CsvTable::read(old_run / "series.csv");
+  const CsvTable new_series = CsvTable::read(new_run / "series.csv");
+  ASSERT_EQ(old_series.n_rows(), static_cast<std::size_t>(kSteps));
+  ASSERT_EQ(new_series.n_rows(), old_series.n_rows());
+  for (const char* column :
+       {"time", "outer_iterations", "residual_u", "residual_v", "residual_continuity", "injected",
+        "escaped", "max_overlap", "contact_iterations", "max_alpha", "capped_cells", "substeps",
+        "momentum_balance_error"}) {
+    EXPECT_EQ(values(old_series, column), values(new_series, column)) << column;
+  }
+  const CsvTable cake = CsvTable::read(new_run / "monitors" / "cake.csv");
+  EXPECT_EQ(values(old_series, "captured"), values(cake, "captured"));
+  EXPECT_GT(cake.column("captured").back(), 0) << "no deposit formed: the test sees no contact";
+  EXPECT_EQ(values(old_series, "pressure_drop"),
+            values(CsvTable::read(new_run / "monitors" / "pressure_drop.csv"), "dp"));
+  EXPECT_EQ(values(old_series, "flow_rate"),
+            values(CsvTable::read(new_run / "monitors" / "flow.csv"), "q"));
+}
+
+// A pipe of 25 mm diameter and 2 cm length with a filter disk 5 mm from the inlet, fuel at
+// 0.2 m/s with 50 000 ppm of ice.
+constexpr const char* kPipe = R"(
+[case]
+name = "pipe_filter"
+solver = "coupled"
+[time]
+dt = 1e-3
+steps = 60
+[output]
+every_steps = 60
+figures = false
+[physics]
+gravity = [0.0, -9.81, 0.0]
+[mesh]
+generator = "pipe"
+diameter = 0.025
+length = 0.02
+size = 3e-3
+filter_x = 0.005
+[fluid]
+density = 850.0
+viscosity = 1e-3
+[initial]
+velocity = [0.2, 0.0, 0.0]
+[boundary.inlet]
+type = "velocity_inlet"
+mean_speed = 0.2
+[boundary.outlet]
+type = "pressure_outlet"
+[boundary.walls]
+type = "wall"
+[zone.filter]
+type = "filter"
+[injector.ice]
+type = "patch"
+patch = "inlet"
+concentration_ppm = 50000.0
+[monitor.cake]
+type = "deposit"
+zone = "filter"
+)";
+
+// `frazil check` on the 3D pipe with one mistake each: the message names the key and says what
+// is allowed.
+struct BadCase {
+  const char* name;
+  const char* replace;  // text of kPipe to replace
+  const char* with;
+  const char* message;  // a part of the expected message
+};
+
+class CoupledAnyMeshCheck : public CoupledAnyMesh, public ::testing::WithParamInterface<BadCase> {};
+
+TEST_P(CoupledAnyMeshCheck, RefusesTheCaseNamingTheKey) {
+  const BadCase& c = GetParam();
+  std::string text = kPipe;
+  const std::size_t at = text.find(c.replace);
+  ASSERT_NE(at, std::string::npos) << c.replace;
+  text.replace(at, std::string(c.replace).size(), c.with);
+  std::ofstream(dir_ / "case.toml") << text;
+  const testing::CliResult r =
+      testing::run_in_process({"check", (dir_ / "case.toml").string()}, default_runners());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("case.toml:"), std::string::npos) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Mistakes, CoupledAnyMeshCheck,
+    ::testing::Values(
+        BadCase{"InjectorOnAnUnknownPatch", "patch = \"inlet\"", "patch = \"inelt\"",
+                "injector.ice.patch: the mesh has no patch 'inelt'; did you mean 'inlet'?"},
+        BadCase{"DepositOnAZoneThatIsNoFilter", "zone = \"filter\"", "zone = \"screen\"",
+                "monitor.cake.zone: 'screen' is not a filter zone (filters: filter)"},
+        BadCase{"ParticlesLargerThanTheCells", "concentration_ppm = 50000.0",
+                "concentration_ppm = 50000.0\nr_min = 1e-3\nr_max = 2e-3",
+                "injector.ice.r_max: particles of radius up to 0.002 m do not fit"},
+        BadCase{"SieveWithoutCutDiameter", "type = \"filter\"",
+                "type = \"filter\"\nparticles = \"sieve\"",
+                "zone.filter.particles: a sieve needs cut_diameter"},
+        BadCase{"NoInjector",
+                "[injector.ice]\ntype = \"patch\"\npatch = \"inlet\"\n"
+                "concentration_ppm = 50000.0\n",
+                "", "a coupled case needs at least one [injector.<name>] table"}),
+    [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace frazil::app
