@@ -18,6 +18,7 @@ add_library(frazil_app_lib
   runners.cpp
   runners/coupled.cpp
   runners/coupled_checkpoint.cpp
+  runners/coupled_records.cpp
   runners/filter.cpp
   runners/fluid.cpp
   runners/fluid_checkpoint.cpp
