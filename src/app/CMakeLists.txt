@@ -19,6 +19,7 @@ add_library(frazil_app_lib
   runners/coupled.cpp
   runners/coupled_checkpoint.cpp
   runners/coupled_records.cpp
+  runners/coupled_any_mesh_checkpoint.cpp
   runners/filter.cpp
   runners/fluid.cpp
   runners/fluid_checkpoint.cpp

@@ -23,6 +23,7 @@ namespace frazil::particles {
 
 enum class PlaneInteraction { block, escape, stick, sieve };
 PlaneInteraction plane_interaction_from_name(std::string_view name);  // InputError if unknown
+std::string_view plane_interaction_name(PlaneInteraction interaction);
 
 struct Plane {
   Vec3 point = Vec3::Zero();

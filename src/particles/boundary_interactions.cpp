@@ -15,6 +15,20 @@ PlaneInteraction plane_interaction_from_name(std::string_view name) {
                    "'; valid: block, escape, stick, sieve");
 }
 
+std::string_view plane_interaction_name(PlaneInteraction interaction) {
+  switch (interaction) {
+    case PlaneInteraction::block:
+      return "block";
+    case PlaneInteraction::escape:
+      return "escape";
+    case PlaneInteraction::stick:
+      return "stick";
+    case PlaneInteraction::sieve:
+      return "sieve";
+  }
+  return "unknown";
+}
+
 Index mark_escaped(std::span<const Plane> planes, std::span<const Vec3> x,
                    std::span<ParticleState> state) {
   Index n = 0;

@@ -10,6 +10,10 @@
 //                  times and at the end
 //   figures/       2D: solid fraction, velocity and particles at the figure times; every
 //                  monitor's time series
+//   checkpoints/   every output.checkpoint_every_steps steps or _every_seconds of wall clock,
+//                  at the end, when interrupted (SIGINT, SIGTERM) and, after a failed step,
+//                  the last good state (coupled_any_mesh_checkpoint.hpp); `frazil run
+//                  --restart` continues from one
 // The built-in filter channel without [boundary] tables runs as runners/filter.cpp has it.
 #include <algorithm>
 #include <cmath>
@@ -21,6 +25,9 @@
 #include "app/interrupt.hpp"
 #include "app/monitors/deposit_monitor.hpp"
 #include "app/runner_registry.hpp"
+#include "app/runners/checkpoint_schedule.hpp"
+#include "app/runners/coupled_any_mesh_checkpoint.hpp"
+#include "app/runners/fluid_checkpoint.hpp"
 #include "app/runners/monitor_recorder.hpp"
 #include "app/runners/snapshot_output.hpp"
 #include "app/setup/coupled_setup.hpp"
@@ -32,6 +39,7 @@
 #include "coupling/particle_boundaries.hpp"
 #include "coupling/stall_monitor.hpp"
 #include "coupling/zone_deposit.hpp"
+#include "io/checkpoint_folder.hpp"
 #include "particles/particle_system.hpp"
 #include "render/run_figures.hpp"
 
@@ -70,11 +78,6 @@ void write_series_row(SeriesWriter& series, const coupling::CoupledStepReport& r
                                 r.balance_error};
   for (std::size_t k = 0; k < row.size(); ++k) series.set(k, row[k]);
   series.end_row();
-}
-
-bool at_time(const std::vector<Real>& times, Real t, Real dt) {
-  return std::any_of(times.begin(), times.end(),
-                     [&](Real f) { return std::abs(f - t) <= 0.5 * dt; });
 }
 
 // The objects of a run, built from the set-up in the order they refer to each other.
@@ -126,21 +129,49 @@ render::RunFigureOptions figure_options(const RunSettings& run, int dim) {
   return figures;
 }
 
-void run_coupled(RunContext& context, CoupledSetup& s) {
+// Where the run goes on from: the checkpoint's progress, or the start.
+struct Resume {
+  long step = 0;
+  std::optional<CoupledAnyMeshProgress> progress;
+};
+
+void run_coupled(RunContext& context, CoupledSetup& s, const std::string& identity,
+                 const io::CheckpointFile* restart) {
   const RunSettings& run = context.settings;
   const TimeSettings& time = *s.fluid.time;
   const Real dt = time.dt;
   const long steps = step_count(time);
   const mesh::Mesh& mesh = *s.fluid.mesh;
   CoupledRun r = build_run(s, dt);
+  for (const std::string& w : s.warnings) spdlog::warn("{}", w);
   spdlog::info("particles: {} planes and {} mesh faces hold them", r.boundaries.planes.size(),
                r.boundaries.faces ? r.boundaries.faces->n_faces() : Index{0});
-
-  SeriesWriter series(context.results / "series.csv", kCoupledSeriesColumns);
-  MonitorRecorder monitors(s.fluid.monitors, context.results, nullptr);
-  SnapshotOutput output(context.results);
   coupling::StallMonitor stall(s.stall);
+  std::vector<fluid::PumpCurveInlet*> pumps;
+  for (const auto& pump : s.fluid.pumps) pumps.push_back(pump.get());
+  const CoupledAnyMeshObjects objects{r.fluid.get(), pumps, r.particles.get(), r.coupled.get(),
+                                      &stall};
+
+  Resume resume;
+  if (restart != nullptr) {
+    resume.progress = restore_coupled_any_mesh_checkpoint(*restart, identity, objects);
+    resume.step = static_cast<long>(resume.progress->step);
+    drop_figures_after(context.results, run, r.fluid->time(), dt);
+    spdlog::info("restart from {}: step {}, t = {} s", restart->source(), resume.step,
+                 r.fluid->time());
+  }
+  const fs::path series_file = context.results / "series.csv";
+  SeriesWriter series = resume.progress
+                            ? SeriesWriter(series_file, kCoupledSeriesColumns,
+                                           static_cast<std::size_t>(resume.progress->series_rows))
+                            : SeriesWriter(series_file, kCoupledSeriesColumns);
+  MonitorRecorder monitors(s.fluid.monitors, context.results,
+                           resume.progress ? &resume.progress->monitor_recordings : nullptr);
+  SnapshotOutput output = resume.progress
+                              ? SnapshotOutput(context.results, resume.progress->snapshots)
+                              : SnapshotOutput(context.results);
   const InterruptHandler interrupts;
+  CheckpointSchedule schedule(run.checkpoint);
   ProgressBar progress;
   auto snapshot = [&](Real t, bool figure) {
     auto timer = context.timers.scope("output");
@@ -149,17 +180,40 @@ void run_coupled(RunContext& context, CoupledSetup& s) {
     if (run.output.vtk) output.write_vtk(snap);
     if (figure && run.output.figures && mesh.dim() == 2) output.write_figure_data(snap);
   };
+  auto checkpoint_now = [&](long n) {
+    return make_coupled_any_mesh_checkpoint(
+        identity, objects,
+        CoupledAnyMeshProgress{n, static_cast<std::int64_t>(series.rows_written()),
+                               monitors.recordings(), output.collections()});
+  };
 
   int signal = 0;
-  long done = 0;
+  long done = resume.step;
   Real t = r.fluid->time();
-  for (long n = 1; n <= steps; ++n) {
+  fs::path checkpoint;
+  // The state after the last step that went well: when a step fails (divergence, a stalled or
+  // failed solver), it is written as a checkpoint and as the last VTK entry.
+  std::optional<io::CheckpointFile> last_good;
+  for (long n = resume.step + 1; n <= steps; ++n) {
     coupling::CoupledStepReport step;
-    {
+    try {
+      {
+        auto timer = context.timers.scope("checkpoint");
+        last_good = checkpoint_now(n - 1);
+      }
       auto timer = context.timers.scope("coupled step");
       step = r.coupled->step(dt);
+    } catch (const RunError& e) {
+      progress.finish();
+      const fs::path file = io::write_checkpoint(context.results, n - 1, *last_good);
+      restore_coupled_any_mesh_checkpoint(*last_good, identity, objects);
+      snapshot(r.fluid->time(), false);
+      throw RunError(fmt::format(
+          "{}\nthe last good state, after step {} (t = {:.6g} s), is written: checkpoint {}{}",
+          e.what(), n - 1, r.fluid->time(), file.string(),
+          run.output.vtk ? " and the last entries of fields.pvd and particles.pvd" : ""));
     }
-    for (const auto& pump : s.fluid.pumps) pump->update(*r.fluid, dt);
+    for (fluid::PumpCurveInlet* pump : pumps) pump->update(*r.fluid, dt);
     t = step.time;
     done = n;
     const Index injected = r.coupled->injected(), escaped = r.coupled->escaped();
@@ -180,10 +234,15 @@ void run_coupled(RunContext& context, CoupledSetup& s) {
       snapshot(t, false);  // the stalled state, for diagnosis; series.csv has this step
       throw;
     }
-    const bool figure = at_time(run.output.figure_times, t, dt);
+    const bool figure = is_figure_time(run, t, dt);
     signal = InterruptHandler::requested();
     if (n % run.output.every_steps == 0 || figure || n == steps || signal != 0)
       snapshot(t, figure || n == steps);
+    if (signal != 0 || n == steps || schedule.due(n)) {
+      auto timer = context.timers.scope("checkpoint");
+      checkpoint = io::write_checkpoint(context.results, n, checkpoint_now(n));
+      schedule.written();
+    }
     if (signal != 0) break;
     progress.update(n, static_cast<double>(n) / static_cast<double>(steps));
   }
@@ -191,6 +250,7 @@ void run_coupled(RunContext& context, CoupledSetup& s) {
   monitors.report(*r.fluid);
   spdlog::info("coupled run: {} steps, {} injected, {} in the domain, {} escaped", done,
                r.coupled->injected(), r.particles->store().size(), r.coupled->escaped());
+  if (!checkpoint.empty()) spdlog::info("checkpoint: {}", checkpoint.string());
 
   if (run.output.figures) {
     auto timer = context.timers.scope("figures");
@@ -202,19 +262,26 @@ void run_coupled(RunContext& context, CoupledSetup& s) {
   }
   if (signal != 0)
     throw RunInterrupted(signal,
-                         fmt::format("interrupted by {} after step {} of {} (t = {:.6g} s); "
-                                     "checkpoints of coupled runs on any mesh are not written yet",
-                                     signal_name(signal), done, steps, t));
+                         fmt::format("interrupted by {} after step {} of {} (t = {:.6g} "
+                                     "s); checkpoint {}",
+                                     signal_name(signal), done, steps, t, checkpoint.string()));
 }
 
 class PreparedCoupledRun : public PreparedRun {
  public:
-  explicit PreparedCoupledRun(CoupledSetup setup) : setup_(std::move(setup)) {}
+  PreparedCoupledRun(CoupledSetup setup, std::optional<io::CheckpointFile> restart)
+      : setup_(std::move(setup)),
+        identity_(coupled_any_mesh_identity(setup_)),
+        restart_(std::move(restart)) {}
   std::string summary() const override { return setup_.summary(); }
-  void run(RunContext& context) override { run_coupled(context, setup_); }
+  void run(RunContext& context) override {
+    run_coupled(context, setup_, identity_, restart_ ? &*restart_ : nullptr);
+  }
 
  private:
   CoupledSetup setup_;
+  std::string identity_;
+  std::optional<io::CheckpointFile> restart_;
 };
 
 }  // namespace
@@ -222,10 +289,22 @@ class PreparedCoupledRun : public PreparedRun {
 std::unique_ptr<PreparedRun> prepare_coupled(const config::ResolvedConfig& config,
                                              const RunSettings& settings) {
   if (!is_coupled_case_on_any_mesh(config)) return prepare_filter(config, settings);
-  refuse_checkpoints(config, settings.checkpoint,
-                     "not written yet by coupled runs on any mesh (the built-in filter channel "
-                     "writes them)");
-  return std::make_unique<PreparedCoupledRun>(build_coupled_setup(config, settings));
+  CoupledSetup setup = build_coupled_setup(config, settings);
+  // The checkpoint is read and matched with the case before anything is written.
+  std::optional<io::CheckpointFile> restart;
+  if (settings.checkpoint.restart_from) {
+    restart = io::CheckpointFile::read(*settings.checkpoint.restart_from);
+    check_case_identity(*restart, coupled_any_mesh_identity(setup));
+    const std::vector<std::int64_t> progress = restart->integers("run.progress");
+    const long steps = step_count(*setup.fluid.time);
+    const std::int64_t step = progress.empty() ? 0 : progress.front();
+    if (step >= steps)
+      throw InputError(fmt::format("checkpoint is at step {} and the run ends at step {}: "
+                                   "nothing to continue (raise time.steps or time.end_time)",
+                                   step, steps),
+                       {restart->source(), 0, 0});
+  }
+  return std::make_unique<PreparedCoupledRun>(std::move(setup), std::move(restart));
 }
 
 }  // namespace frazil::app

@@ -159,39 +159,6 @@ std::vector<Real> snapshot_times(const RunSettings& run, long steps, Real dt) {
   return times;
 }
 
-bool is_figure_time(const RunSettings& run, Real t, Real dt) {
-  return std::any_of(run.output.figure_times.begin(), run.output.figure_times.end(),
-                     [&](Real f) { return std::abs(f - t) <= 0.5 * dt; });
-}
-
-// A restart from time `t`: the figure data the earlier run wrote after t, and at t when that
-// was only the end of its run (not a figure time), would show in this run's figures; they go,
-// with the figures drawn from them (named <field>_t<time, %.3f>.<ext> by render/run_figures.cpp).
-void drop_figures_after(const fs::path& results, const RunSettings& run, Real t, Real dt) {
-  const fs::path figures = results / "figures";
-  std::vector<std::string> dropped_tags;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(figures / "data", ec)) {
-    const std::string name = e.path().filename().string();
-    if (!name.starts_with("snapshot_") || !name.ends_with(".txt")) continue;
-    const Real time = std::strtod(name.c_str() + std::string_view("snapshot_").size(), nullptr);
-    if (time > t + 0.5 * dt || (std::abs(time - t) <= 0.5 * dt && !is_figure_time(run, t, dt))) {
-      std::error_code ignored;
-      fs::remove(e.path(), ignored);
-      dropped_tags.push_back(fmt::format("_t{:.3f}.", time));
-    }
-  }
-  for (const auto& e : fs::directory_iterator(figures, ec)) {
-    const std::string name = e.path().filename().string();
-    for (const std::string& tag : dropped_tags) {
-      if (e.is_regular_file() && name.find(tag) != std::string::npos) {
-        std::error_code ignored;
-        fs::remove(e.path(), ignored);
-      }
-    }
-  }
-}
-
 // Adds a phase's total time and its real number of calls (PhaseTimers::add counts one call per
 // add, so the remaining calls are added with zero seconds: the total stays exact).
 void add_phase_total(PhaseTimers& timers, const PhaseTime& phase) {

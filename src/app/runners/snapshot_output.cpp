@@ -1,7 +1,10 @@
 #include "app/runners/snapshot_output.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <vector>
 
 #include <fmt/format.h>
@@ -118,6 +121,36 @@ void SnapshotOutput::write_figure_data(const coupling::FilterSnapshot& s) {
   // 2D: N, not per unit depth (only the filter-force monitor is scaled by 3/(4r)).
   out.force_unit = std::string("N");  // = "N" trips a GCC 12 -O3 false -Wrestrict
   render::write_snapshot(results_ / "figures" / "data" / render::snapshot_file_name(s.time), out);
+}
+
+bool is_figure_time(const RunSettings& run, Real t, Real dt) {
+  return std::any_of(run.output.figure_times.begin(), run.output.figure_times.end(),
+                     [&](Real f) { return std::abs(f - t) <= 0.5 * dt; });
+}
+
+void drop_figures_after(const fs::path& results, const RunSettings& run, Real t, Real dt) {
+  const fs::path figures = results / "figures";
+  std::vector<std::string> dropped_tags;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(figures / "data", ec)) {
+    const std::string name = e.path().filename().string();
+    if (!name.starts_with("snapshot_") || !name.ends_with(".txt")) continue;
+    const Real time = std::strtod(name.c_str() + std::string_view("snapshot_").size(), nullptr);
+    if (time > t + 0.5 * dt || (std::abs(time - t) <= 0.5 * dt && !is_figure_time(run, t, dt))) {
+      std::error_code ignored;
+      fs::remove(e.path(), ignored);
+      dropped_tags.push_back(fmt::format("_t{:.3f}.", time));
+    }
+  }
+  for (const auto& e : fs::directory_iterator(figures, ec)) {
+    const std::string name = e.path().filename().string();
+    for (const std::string& tag : dropped_tags) {
+      if (e.is_regular_file() && name.find(tag) != std::string::npos) {
+        std::error_code ignored;
+        fs::remove(e.path(), ignored);
+      }
+    }
+  }
 }
 
 }  // namespace frazil::app

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "app/run_settings.hpp"
 #include "coupling/filter_case.hpp"
 #include "io/pvd_collection.hpp"
 
@@ -34,5 +35,14 @@ class SnapshotOutput {
   io::PvdCollection fields_, particles_, contacts_;
   int count_ = 0;
 };
+
+// Whether t is one of output.figure_times (within dt/2).
+bool is_figure_time(const RunSettings& run, Real t, Real dt);
+
+// A restart from time `t`: the figure data the earlier run wrote after t, and at t when that
+// was only the end of its run (not a figure time), would show in this run's figures; they go,
+// with the figures drawn from them (named <field>_t<time, %.3f>.<ext> by render/run_figures.cpp).
+void drop_figures_after(const std::filesystem::path& results, const RunSettings& run, Real t,
+                        Real dt);
 
 }  // namespace frazil::app

@@ -29,20 +29,6 @@ void collect(std::vector<config::Diagnostic>& problems, Build&& build) {
   }
 }
 
-std::string_view interaction_name(PlaneInteraction i) {
-  switch (i) {
-    case PlaneInteraction::block:
-      return "block";
-    case PlaneInteraction::escape:
-      return "escape";
-    case PlaneInteraction::stick:
-      return "stick";
-    case PlaneInteraction::sieve:
-      return "sieve";
-  }
-  return "?";
-}
-
 // Inlets and outlets let the particles go; walls, slip and symmetry patches hold them.
 PlaneInteraction default_interaction(const std::string& boundary_type) {
   const bool open = boundary_type == "velocity_inlet" || boundary_type == "pressure_inlet" ||
@@ -299,7 +285,7 @@ std::string CoupledSetup::summary() const {
   std::vector<std::string> rules;
   for (const coupling::ParticleRule& r : particle_rules) {
     if (r.zone) continue;
-    rules.push_back(fmt::format("{} {}", r.name, interaction_name(r.interaction)));
+    rules.push_back(fmt::format("{} {}", r.name, particles::plane_interaction_name(r.interaction)));
   }
   text += fmt::format("  particles {}D; patches: {}\n", particles.dim, fmt::join(rules, ", "));
   for (const FilterZoneSetup& f : filters)

@@ -14,6 +14,7 @@
 #include "app/runner_registry.hpp"
 #include "cli_harness.hpp"
 #include "render/csv_table.hpp"
+#include "restart_harness.hpp"
 
 namespace frazil::app {
 namespace {
@@ -88,6 +89,50 @@ TEST_F(CoupledAnyMesh, TheChannelMovesItsParticlesAsTheFilterCase) {
             values(CsvTable::read(new_run / "monitors" / "pressure_drop.csv"), "dp"));
   EXPECT_EQ(values(old_series, "flow_rate"),
             values(CsvTable::read(new_run / "monitors" / "flow.csv"), "q"));
+}
+
+TEST_F(CoupledAnyMesh, ARestartedRunWritesTheSameBytesAsAnUninterruptedOne) {
+  // The deposit forms after about 100 steps: the restart at 120 carries contacts.
+  const std::string kase = kCases + "filter2d/case_any_mesh.toml";
+  auto args = [&](const fs::path& out, int steps) {
+    std::vector<std::string> a = shrunk(kase, out, steps, "injector.ice.concentration_ppm");
+    for (const char* extra : {"output.vtk=true", "output.every_steps=40"}) {
+      a.push_back("--set");
+      a.push_back(extra);
+    }
+    return a;
+  };
+  const fs::path whole = dir_ / "whole", parts = dir_ / "parts";
+  const testing::CliResult a = testing::run_in_process(args(whole, 200), default_runners());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const testing::CliResult b = testing::run_in_process(args(parts, 120), default_runners());
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  std::vector<std::string> again = args(parts, 200);
+  again.push_back("--restart");
+  again.push_back(parts.string());
+  const testing::CliResult c = testing::run_in_process(again, default_runners());
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_NE(testing::slurp(parts / "log.txt").find("restart from"), std::string::npos);
+  testing::expect_same_results(whole, parts, 200, 10);
+  EXPECT_EQ(testing::lines_of(parts / "series.csv"), 201u);
+  EXPECT_GT(CsvTable::read(parts / "monitors" / "cake.csv").column("captured").back(), 0);
+}
+
+TEST_F(CoupledAnyMesh, ACheckpointOfAnotherCaseIsRefusedNamingWhatDiffers) {
+  const std::string kase = kCases + "filter2d/case_any_mesh.toml";
+  const fs::path first = dir_ / "first";
+  const testing::CliResult a = testing::run_in_process(
+      shrunk(kase, first, 10, "injector.ice.concentration_ppm"), default_runners());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  std::vector<std::string> other = shrunk(kase, first, 20, "injector.ice.concentration_ppm");
+  for (const char* extra : {"injector.ice.r_max=240e-6", "--restart"}) {
+    if (std::string(extra) != "--restart") other.push_back("--set");
+    other.push_back(extra);
+  }
+  other.push_back(first.string());
+  const testing::CliResult b = testing::run_in_process(other, default_runners());
+  EXPECT_EQ(b.exit_code, 2) << b.err;
+  EXPECT_NE(b.err.find("injector.ice.radii"), std::string::npos) << b.err;
 }
 
 // A pipe of 25 mm diameter and 2 cm length with a filter disk 5 mm from the inlet, fuel at
