@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -243,6 +244,27 @@ void FluidSolver::set_porous_jump(std::span<const Index> faces, const PorousJump
   operators_dirty_ = true;
   ensure_operators();
   update_pressure_gradient();
+}
+
+void FluidSolver::set_porous_jumps(std::vector<PorousJumpZone> zones) {
+  if (params_.order != 1) {
+    throw InputError("fluid.order = " + std::to_string(params_.order) +
+                     ": the porous jump zones (filter media, valves) support order 1 only");
+  }
+  porous_jump_ =
+      std::make_unique<PorousJump>(*mesh_, std::move(zones), params_.viscosity, params_.density);
+  jump_.assign(porous_jump_->faces().size(), 0.0);  // the pressure field holds no jump yet
+  operators_dirty_ = true;
+  ensure_operators();
+  update_pressure_gradient();
+}
+
+void FluidSolver::set_porous_jump_params(std::string_view zone, const PorousJumpParams& params) {
+  const std::optional<std::size_t> k = porous_jump_ ? porous_jump_->find_zone(zone) : std::nullopt;
+  if (!k) {
+    throw InputError("fluid: no porous jump zone named '" + std::string(zone) + "'");
+  }
+  porous_jump_->set_params(*k, params);
 }
 
 void FluidSolver::restore(const FluidState& state, std::span<const Real> porous_jump_values,

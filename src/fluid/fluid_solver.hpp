@@ -10,6 +10,7 @@
 //   fluid.set_porous_sink(inv_K, beta);              // a_P += V (mu/K + beta |U|)
 //   fluid.set_momentum_source(S_u, S_p);             // f = S_u - S_p u  [N/m^3]
 //   fluid.set_porous_jump(zone.faces, {K, t, C2});   // filter medium: dp = R(u_n) u_n
+//   fluid.set_porous_jumps({{"filter", f, p1}, {"valve", v, p2}});  // or several zones
 //   StepReport r = fluid.step(dt);                   // or fluid.solve_steady()
 //   fluid.velocity(), fluid.pressure(), fluid.face_mass_flux(), fluid.pressure_gradient()
 //   fluid.flow_rate("outlet"), fluid.pressure_drop("inlet", "outlet")
@@ -21,6 +22,7 @@
 #include <memory>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "fluid/boundary_conditions.hpp"
 #include "fluid/fields.hpp"
@@ -67,8 +69,16 @@ class FluidSolver {
   // Porous jump zone on internal faces (porous_jump.hpp): p_up - p_down = (mu t/K) u_n
   // + 1/2 C2 rho t |u_n| u_n, mu = params().viscosity. Order 1 only: fluid.order >= 2 throws
   // InputError, as do bad params, an empty zone, boundary faces or a zone that does not
-  // separate the domain.
+  // separate the domain. set_porous_jump makes `faces` the only zone (unnamed);
+  // set_porous_jumps sets several named zones at once (disjoint faces, each its own params),
+  // which together must separate the domain (a filter and a by-pass valve in parallel branches
+  // do only together). Set-up calls: p holds no jump at the zones' faces afterwards, and on an
+  // InputError the zones stay as they were.
   void set_porous_jump(std::span<const Index> faces, const PorousJumpParams& params);
+  void set_porous_jumps(std::vector<PorousJumpZone> zones);
+  // New parameters for the named zone from the next step on (a valve opening or closing,
+  // valve.hpp); p keeps the jumps it holds. Throws InputError for an unknown zone or bad params.
+  void set_porous_jump_params(std::string_view zone, const PorousJumpParams& params);
   // FluidParams::cell_velocity_from_fluxes, for a caller (the coupled system) whose sources
   // need cell velocities consistent with the face fluxes. Throws InputError as validate().
   void set_cell_velocity_from_fluxes(bool on);

@@ -45,80 +45,138 @@ void validate(const PorousJumpParams& p, const char* prefix) {
 
 PorousJump::PorousJump(const mesh::Mesh& mesh, std::span<const Index> faces,
                        const PorousJumpParams& params, Real viscosity, Real density)
-    : mesh_(&mesh),
-      faces_(faces.begin(), faces.end()),
-      params_(params),
-      viscosity_(viscosity),
-      density_(density) {
-  validate(params_);
+    : PorousJump(mesh, {PorousJumpZone{"", {faces.begin(), faces.end()}, params}}, viscosity,
+                 density) {}
+
+PorousJump::PorousJump(const mesh::Mesh& mesh, std::vector<PorousJumpZone> zones, Real viscosity,
+                       Real density)
+    : mesh_(&mesh), viscosity_(viscosity), density_(density) {
+  if (zones.empty()) throw InputError("porous jump: no zone");
   const Index ni = mesh.n_internal_faces();
   const Index nc = mesh.n_cells();
-  if (faces_.empty()) throw InputError("porous jump zone: no faces (the zone is empty)");
-  std::vector<unsigned char> in_zone(static_cast<std::size_t>(ni), 0);
-  for (const Index f : faces_) {
-    if (f < 0 || f >= ni) {
-      throw InputError("porous jump zone: face " + std::to_string(f) +
-                       " is not an internal face (0 <= f < " + std::to_string(ni) + ")");
+  std::vector<Index> in_zone(static_cast<std::size_t>(ni), kInvalidIndex);
+  zone_begin_.push_back(0);
+  for (std::size_t z = 0; z < zones.size(); ++z) {
+    names_.push_back(zones[z].name);
+    params_.push_back(zones[z].params);
+    const std::string pre = zones[z].name.empty() ? "porous_jump." : "zone." + zones[z].name + ".";
+    validate(params_.back(), pre.c_str());
+    if (zones[z].faces.empty()) throw InputError(label(z) + ": no faces (the zone is empty)");
+    for (const Index f : zones[z].faces) {
+      if (f < 0 || f >= ni) {
+        throw InputError(label(z) + ": face " + std::to_string(f) +
+                         " is not an internal face (0 <= f < " + std::to_string(ni) + ")");
+      }
+      if (in_zone[f] == static_cast<Index>(z)) {
+        throw InputError(label(z) + ": face " + std::to_string(f) + " is listed twice");
+      }
+      if (in_zone[f] != kInvalidIndex) {
+        throw InputError(label(z) + ": face " + std::to_string(f) + " is also in " +
+                         label(static_cast<std::size_t>(in_zone[f])) +
+                         " (zones must not share faces)");
+      }
+      in_zone[f] = static_cast<Index>(z);
+      faces_.push_back(f);
+      zone_of_.push_back(static_cast<Index>(z));
     }
-    if (in_zone[f] != 0) {
-      throw InputError("porous jump zone: face " + std::to_string(f) + " is listed twice");
-    }
-    in_zone[f] = 1;
+    zone_begin_.push_back(static_cast<Index>(faces_.size()));
   }
-  // Sides: connected components of the cell graph without the zone faces.
+  // Sides: connected components of the cell graph without the faces of every zone.
   std::vector<Index> parent(static_cast<std::size_t>(nc));
   std::iota(parent.begin(), parent.end(), Index{0});
   for (Index f = 0; f < ni; ++f) {
-    if (in_zone[f] != 0) continue;
+    if (in_zone[f] != kInvalidIndex) continue;
     const Index a = find_root(parent, mesh.owner(f)), b = find_root(parent, mesh.neighbour(f));
     if (a != b) parent[std::max(a, b)] = std::min(a, b);
   }
   side_.resize(static_cast<std::size_t>(nc));
   for (Index c = 0; c < nc; ++c) side_[c] = find_root(parent, c);
-  for (const Index f : faces_) {
+  for (std::size_t k = 0; k < faces_.size(); ++k) {
+    const Index f = faces_[k];
     if (side_[mesh.owner(f)] == side_[mesh.neighbour(f)]) {
-      throw InputError("porous jump zone: the zone does not separate the domain (cells " +
+      const bool several = names_.size() > 1;
+      throw InputError(label(static_cast<std::size_t>(zone_of_[k])) +
+                       ": the zone does not separate the domain (cells " +
                        std::to_string(mesh.owner(f)) + " and " + std::to_string(mesh.neighbour(f)) +
-                       " of zone face " + std::to_string(f) +
-                       " are connected around it); the medium must span the flow passage");
+                       " of zone face " + std::to_string(f) + " are connected around it" +
+                       (several ? " by a path that crosses no porous jump zone" : "") +
+                       "); the medium must span the flow passage");
     }
   }
 }
 
-Real PorousJump::resistance(Real u_n) const {
-  const Real t = params_.thickness;
-  return viscosity_ * t / params_.permeability +
-         0.5 * params_.inertial_resistance * density_ * t * std::abs(u_n);
+std::string PorousJump::label(std::size_t zone) const {
+  return names_[zone].empty() ? std::string("porous jump zone")
+                              : "porous jump zone '" + names_[zone] + "'";
+}
+
+std::optional<std::size_t> PorousJump::find_zone(std::string_view name) const {
+  for (std::size_t z = 0; z < names_.size(); ++z) {
+    if (names_[z] == name) return z;
+  }
+  return std::nullopt;
+}
+
+std::vector<PorousJumpZone> PorousJump::zones() const {
+  std::vector<PorousJumpZone> out;
+  for (std::size_t z = 0; z < names_.size(); ++z) {
+    out.push_back({names_[z],
+                   {faces_.begin() + zone_begin_[z], faces_.begin() + zone_begin_[z + 1]},
+                   params_[z]});
+  }
+  return out;
+}
+
+void PorousJump::set_params(std::size_t zone, const PorousJumpParams& params) {
+  const std::string pre = names_[zone].empty() ? "porous_jump." : "zone." + names_[zone] + ".";
+  validate(params, pre.c_str());
+  params_[zone] = params;
+}
+
+Real PorousJump::resistance(std::size_t zone, Real u_n) const {
+  const PorousJumpParams& p = params_[zone];
+  const Real t = p.thickness;
+  return viscosity_ * t / p.permeability +
+         0.5 * p.inertial_resistance * density_ * t * std::abs(u_n);
+}
+
+Real PorousJump::inertial_factor(std::size_t zone) const {
+  const PorousJumpParams& p = params_[zone];
+  return 0.5 * p.inertial_resistance * density_ * p.thickness;
 }
 
 void PorousJump::jumps(std::span<const Real> flux, std::vector<Real>& out) const {
   out.resize(faces_.size());
   for (std::size_t k = 0; k < faces_.size(); ++k) {
     const Index f = faces_[k];
-    out[k] = jump(flux[f] / (density_ * mesh_->face_area(f)));
+    out[k] =
+        jump(static_cast<std::size_t>(zone_of_[k]), flux[f] / (density_ * mesh_->face_area(f)));
   }
 }
 
 void PorousJump::linearised_jumps(std::span<const Real> flux0, std::span<const Real> flux,
                                   std::vector<Real>& out) const {
-  const Real b = 0.5 * params_.inertial_resistance * density_ * params_.thickness;
   out.resize(faces_.size());
   for (std::size_t k = 0; k < faces_.size(); ++k) {
     const Index f = faces_[k];
+    const auto z = static_cast<std::size_t>(zone_of_[k]);
+    const Real b = inertial_factor(z);
     const Real ra = density_ * mesh_->face_area(f);
     const Real u0 = flux0[f] / ra, u = flux[f] / ra;
-    out[k] = jump(u0) + (resistance(u0) + b * std::abs(u0)) * (u - u0);
+    out[k] = jump(z, u0) + (resistance(z, u0) + b * std::abs(u0)) * (u - u0);
   }
 }
 
 void PorousJump::apply_to_prediction(const FvGeometry& g, std::span<const Real> flux,
                                      FaceFluxPrediction& pred) const {
-  const Real b = 0.5 * params_.inertial_resistance * density_ * params_.thickness;
-  for (const Index f : faces_) {
+  for (std::size_t k = 0; k < faces_.size(); ++k) {
+    const Index f = faces_[k];
+    const auto z = static_cast<std::size_t>(zone_of_[k]);
+    const Real b = inertial_factor(z);
     const Real area = mesh_->face_area(f);
     const Real u0 = flux[f] / (density_ * area);  // previous iterate
     // Newton: J(u) ~ J(u0) + R_t (u - u0), R_t = dJ/du = mu t/K + 2 b |u0|.
-    const Real rt = resistance(u0) + b * std::abs(u0);
+    const Real rt = resistance(z, u0) + b * std::abs(u0);
     const Real dc = pred.d_face[f] * g.coeff[f];
     pred.flux[f] = (pred.flux[f] + density_ * dc * b * std::abs(u0) * u0) / (1.0 + dc * rt / area);
     const Real a = pred.p_coeff[f];
@@ -178,6 +236,7 @@ void PorousJump::bind_gradient(const LeastSquaresGradient& op) {
       }
       std::sort(cand.begin(), cand.end());
       cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+      if (names_.size() > 1) keep_nearest_zone(xs, cand);
       Crossing x{c, k, static_cast<Index>(slot_.size()), 0, alt};
       fit_jump_at(xs, cand, sc);
       x.end = static_cast<Index>(slot_.size());
@@ -188,6 +247,21 @@ void PorousJump::bind_gradient(const LeastSquaresGradient& op) {
     bind_entries(c, offset[c], offset[c + 1], false);
     bind_entries(c, alternate[c], alternate[c + 1], true);
   }
+}
+
+void PorousJump::keep_nearest_zone(const Vec3& xs, std::vector<Index>& cand) const {
+  // J jumps where two zones meet (a filter next to a valve): the fit takes one zone's faces.
+  Index nearest = cand.front();
+  Real best = std::numeric_limits<Real>::max();
+  for (const Index slot : cand) {
+    const Real d = (mesh_->face_centroid(faces_[slot]) - xs).squaredNorm();
+    if (d < best) {
+      best = d;
+      nearest = slot;
+    }
+  }
+  const Index zone = zone_of_[nearest];
+  std::erase_if(cand, [&](Index slot) { return zone_of_[slot] != zone; });
 }
 
 void PorousJump::fit_jump_at(const Vec3& xs, const std::vector<Index>& cand, Index side_c) {

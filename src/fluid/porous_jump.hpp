@@ -56,11 +56,23 @@
 //    through a Darcy jump on split triangles diverges (docs/validation/fluid.md, "Porous jump
 //    face zone").
 //
+// Several zones: one PorousJump holds every zone's faces (zone after zone, disjoint), each face
+// with the index of its zone's parameters, which may change during a run (set_params: a valve,
+// valve.hpp). The sides are those of the union of the zones, so it is the union that must
+// separate the domain: a filter and a by-pass valve in parallel branches separate it only
+// together. A jump J(x_j) is fitted from the faces of one zone only (the nearest candidate's),
+// since J is discontinuous where two zones meet.
+//
 // Verification: tests/verification/fluid/test_porous_jump.cpp (plug flow on quads and
 // triangles: dp = R U and with the inertial part, flat pressure on both sides; Poiseuille
-// channel: far-field parabola and dp = the Poiseuille drop + R U in the high-resistance limit).
+// channel: far-field parabola and dp = the Poiseuille drop + R U in the high-resistance limit),
+// tests/verification/fluid/test_porous_jump_zones.cpp (two zones in series: dp = R1 U + R2 U
+// (+ the Poiseuille drop); two half zones in parallel).
 
+#include <optional>
 #include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/types.hpp"
@@ -80,19 +92,40 @@ struct PorousJumpParams {
 // Throws InputError naming `key_prefix` + the member and its allowed range.
 void validate(const PorousJumpParams& params, const char* key_prefix = "porous_jump.");
 
+// One zone of a PorousJump: its name (the mesh's face zone; messages and look-ups), its
+// internal faces and its parameters.
+struct PorousJumpZone {
+  std::string name;
+  std::vector<Index> faces;
+  PorousJumpParams params;
+};
+
 class PorousJump {
  public:
-  // faces: internal face ids, non-empty, no duplicates. Throws InputError on bad faces or
-  // params, or when the zone does not separate the domain into two sides.
+  // zones: non-empty, each with faces that are internal, non-empty, listed once and in no other
+  // zone. Throws InputError naming the zone on bad faces or params, or when the zones together
+  // do not separate the domain into sides.
+  PorousJump(const mesh::Mesh& mesh, std::vector<PorousJumpZone> zones, Real viscosity,
+             Real density);
+  // One unnamed zone.
   PorousJump(const mesh::Mesh& mesh, std::span<const Index> faces, const PorousJumpParams& params,
              Real viscosity, Real density);
 
+  // Every zone's faces, zone after zone: the slots of jumps(), linearised_jumps() and
+  // add_to_gradient(). Zone k holds the slots [zone_begin(k), zone_begin(k + 1)).
   const std::vector<Index>& faces() const { return faces_; }
-  const PorousJumpParams& params() const { return params_; }
+  std::size_t n_zones() const { return names_.size(); }
+  Index zone_begin(std::size_t zone) const { return zone_begin_[zone]; }
+  const std::string& zone_name(std::size_t zone) const { return names_[zone]; }
+  std::optional<std::size_t> find_zone(std::string_view name) const;
+  std::vector<PorousJumpZone> zones() const;
+  const PorousJumpParams& params(std::size_t zone = 0) const { return params_[zone]; }
+  // New parameters for a zone from the next prediction on (validated; throws InputError).
+  void set_params(std::size_t zone, const PorousJumpParams& params);
 
-  // R(u_n) = mu t/K + 1/2 C2 rho t |u_n| [Pa s/m] and J(u_n) = R(u_n) u_n [Pa].
-  Real resistance(Real u_n) const;
-  Real jump(Real u_n) const { return resistance(u_n) * u_n; }
+  // R(u_n) = mu t/K + 1/2 C2 rho t |u_n| [Pa s/m] and J(u_n) = R(u_n) u_n [Pa] of a zone.
+  Real resistance(std::size_t zone, Real u_n) const;
+  Real jump(std::size_t zone, Real u_n) const { return resistance(zone, u_n) * u_n; }
   // Jumps J_f of the zone faces (in faces() order) for a face mass flux field.
   void jumps(std::span<const Real> flux, std::vector<Real>& out) const;
   // The Newton linearisation about `flux0` that apply_to_prediction uses, at `flux`:
@@ -119,10 +152,19 @@ class PorousJump {
     bool alternate;    // an entry of the cell's alternate (one-ring) fit (gradient.hpp)
   };
   void fit_jump_at(const Vec3& x, const std::vector<Index>& candidates, Index side_of_cell);
+  void keep_nearest_zone(const Vec3& x, std::vector<Index>& candidates) const;
+
+  // The zone's name in messages ("porous jump zone 'name'").
+  std::string label(std::size_t zone) const;
+  // 1/2 C2 rho t of a zone [Pa s^2/m^2].
+  Real inertial_factor(std::size_t zone) const;
 
   const mesh::Mesh* mesh_;
   std::vector<Index> faces_;
-  PorousJumpParams params_;
+  std::vector<Index> zone_of_;      // the zone of each slot
+  std::vector<Index> zone_begin_;   // n_zones + 1 slot offsets
+  std::vector<std::string> names_;  // per zone
+  std::vector<PorousJumpParams> params_;
   Real viscosity_, density_;
   std::vector<Index> side_;  // connected component of each cell without the zone faces
   std::vector<Crossing> crossings_;
