@@ -14,3 +14,6 @@ frazil_add_test(NAME test_fluid_porous_jump LABEL verification
 frazil_add_test(NAME test_fluid_amg_pressure LABEL verification
   SOURCES test_amg_pressure.cpp ${CMAKE_SOURCE_DIR}/tests/common/mpi_sanitizer_options.cpp
   LIBS frazil_fluid frazil_render)
+frazil_add_test(NAME test_fluid_porous_jump_zones LABEL verification
+  SOURCES test_porous_jump_zones.cpp
+  LIBS frazil_fluid)
