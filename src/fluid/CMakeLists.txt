@@ -28,5 +28,7 @@ add_library(frazil_fluid
   sink_consistent_gradient.cpp
   tet_face_mean.cpp
   total_pressure_inlet.cpp
+  valve.cpp
+  zone_upstream_side.cpp
 )
 target_link_libraries(frazil_fluid PUBLIC frazil_core frazil_mesh frazil_linalg frazil_mls PRIVATE frazil_options)

@@ -17,3 +17,6 @@ frazil_add_test(NAME test_fluid_amg_pressure LABEL verification
 frazil_add_test(NAME test_fluid_porous_jump_zones LABEL verification
   SOURCES test_porous_jump_zones.cpp
   LIBS frazil_fluid)
+frazil_add_test(NAME test_fluid_valve LABEL verification
+  SOURCES test_valve.cpp
+  LIBS frazil_fluid)
