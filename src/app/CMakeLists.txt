@@ -31,6 +31,7 @@ add_library(frazil_app_lib
   monitors/sampled_fields.cpp
   monitors/series_monitors.cpp
   monitors/line_monitor.cpp
+  monitors/valve_monitor.cpp
   monitors/monitor_factory.cpp
   cli.cpp
   interrupt.cpp

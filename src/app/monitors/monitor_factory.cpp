@@ -2,13 +2,15 @@
 
 #include "app/monitors/line_monitor.hpp"
 #include "app/monitors/series_monitors.hpp"
+#include "app/monitors/valve_monitor.hpp"
 #include "app/setup/case_expressions.hpp"
 #include "core/config_reader.hpp"
 
 namespace frazil::app {
 
-std::vector<std::unique_ptr<Monitor>> build_monitors(const config::ResolvedConfig& config,
-                                                     const mesh::Mesh& mesh, Real density) {
+std::vector<std::unique_ptr<Monitor>> build_monitors(
+    const config::ResolvedConfig& config, const mesh::Mesh& mesh, Real density,
+    const std::vector<const fluid::Valve*>& valves) {
   std::vector<std::unique_ptr<Monitor>> monitors;
   std::vector<config::Diagnostic> problems;
   const expr::Constants constants = case_constants(config);
@@ -26,6 +28,8 @@ std::vector<std::unique_ptr<Monitor>> build_monitors(const config::ResolvedConfi
         monitors.push_back(make_probes_monitor(t, mesh));
       } else if (type == "line") {
         monitors.push_back(make_line_monitor(t, mesh));
+      } else if (type == "valve") {
+        monitors.push_back(make_valve_monitor(t, valves, mesh.dim()));
       } else if (type == "field_stats") {
         monitors.push_back(make_field_stats_monitor(t));
       } else {

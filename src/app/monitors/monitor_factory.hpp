@@ -8,13 +8,15 @@
 
 #include "app/monitors/monitor.hpp"
 #include "core/resolved_config.hpp"
+#include "fluid/valve.hpp"
 #include "mesh/mesh.hpp"
 
 namespace frazil::app {
 
-// `density` is the fluid's (force coefficients). Throws config::CaseError listing every
-// problem. The mesh must outlive the monitors.
-std::vector<std::unique_ptr<Monitor>> build_monitors(const config::ResolvedConfig& config,
-                                                     const mesh::Mesh& mesh, Real density);
+// `density` is the fluid's (force coefficients); `valves` those a valve monitor may watch.
+// Throws config::CaseError listing every problem. The mesh and valves must outlive the monitors.
+std::vector<std::unique_ptr<Monitor>> build_monitors(
+    const config::ResolvedConfig& config, const mesh::Mesh& mesh, Real density,
+    const std::vector<const fluid::Valve*>& valves = {});
 
 }  // namespace frazil::app

@@ -16,6 +16,7 @@
 // `frazil run --restart` continues a transient run from a checkpoint (fluid_checkpoint.hpp):
 // the solver's state is restored and series.csv, monitors/ and fields.pvd carry on from the rows
 // and entries they had at the checkpoint.
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <optional>
@@ -220,6 +221,12 @@ TransientEnd step_in_time(RunContext& context, FluidSetup& s, fluid::FluidSolver
     end.time = r.time;
     end.step = n;
     for (const auto& pump : s.pumps) pump->update(f, s.time->dt);
+    for (const auto& valve : s.valves) {
+      if (!valve->update(f)) continue;
+      spdlog::info("valve {}: {} at t = {:.6g} s (step {}), dp = {:.6g} Pa across {}",
+                   valve->name(), valve->is_open() ? "opened" : "re-seated", end.time, n,
+                   valve->pressure_difference(), valve->sensing_zone());
+    }
     series->set(std::size_t{0}, end.time);
     series->set(std::size_t{1}, r.outer_iterations);
     write_residuals(*series, 2, r.last());
@@ -254,6 +261,13 @@ TransientEnd step_in_time(RunContext& context, FluidSetup& s, fluid::FluidSolver
   for (const auto& pump : s.pumps)
     spdlog::info("pump inlet: Q = {:.6g} m^{}/s against a system pressure drop of {:.6g} Pa",
                  pump->flow_rate(), s.mesh->dim(), pump->last_system_pressure_drop());
+  for (const auto& valve : s.valves)
+    spdlog::info("valve {}: {} at the end, {} openings, {} re-seatings", valve->name(),
+                 valve->is_open() ? "open" : "shut",
+                 std::count_if(valve->events().begin(), valve->events().end(),
+                               [](const fluid::ValveEvent& e) { return e.opened; }),
+                 std::count_if(valve->events().begin(), valve->events().end(),
+                               [](const fluid::ValveEvent& e) { return !e.opened; }));
   if (!end.checkpoint.empty()) spdlog::info("checkpoint: {}", end.checkpoint.string());
   return end;
 }

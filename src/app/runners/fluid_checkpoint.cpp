@@ -175,6 +175,7 @@ std::string fluid_case_identity(const FluidSetup& setup) {
   const fluid::FluidParams& p = setup.params;
   std::vector<std::string> zones, monitors;
   for (const PorousZone& z : setup.porous_zones) zones.push_back(z.name);
+  for (const auto& v : setup.valves) zones.push_back(v->name() + " (valve)");
   for (const auto& monitor : setup.monitors) monitors.push_back(monitor->name());
   std::string text;
   text += "solver = fluid\n";
@@ -213,6 +214,21 @@ void add_pump_records(io::CheckpointFile& c,
   c.add("pump.updates", updates);
 }
 
+void add_valve_records(io::CheckpointFile& c, const std::vector<const fluid::Valve*>& valves) {
+  std::vector<std::int64_t> state;
+  std::vector<Real> readings, events;
+  for (const fluid::Valve* valve : valves) {
+    const fluid::Valve::History h = valve->history();
+    state.insert(state.end(), {h.open ? 1 : 0, static_cast<std::int64_t>(h.events.size())});
+    readings.insert(readings.end(), {h.pressure_difference, h.flow_rate});
+    for (const fluid::ValveEvent& e : h.events)
+      events.insert(events.end(), {e.time, e.opened ? 1.0 : 0.0});
+  }
+  c.add("valve.state", state);
+  c.add("valve.readings", readings);
+  c.add("valve.events", events);
+}
+
 io::CheckpointFile make_fluid_checkpoint(const FluidSetup& setup, const fluid::FluidSolver& fluid,
                                          const FluidRunProgress& progress) {
   io::CheckpointFile c;
@@ -221,6 +237,9 @@ io::CheckpointFile make_fluid_checkpoint(const FluidSetup& setup, const fluid::F
   std::vector<const fluid::PumpCurveInlet*> pumps;
   for (const auto& pump : setup.pumps) pumps.push_back(pump.get());
   add_pump_records(c, pumps);
+  std::vector<const fluid::Valve*> valves;
+  for (const auto& valve : setup.valves) valves.push_back(valve.get());
+  add_valve_records(c, valves);
   c.add("run.progress", std::vector<std::int64_t>{progress.step, progress.series_rows});
   c.add("run.monitor_rows", progress.monitor_recordings);
   std::vector<Real> times;
@@ -283,6 +302,34 @@ void restore_pump_records(const io::CheckpointFile& c,
   }
 }
 
+void restore_valve_records(const io::CheckpointFile& c, const std::vector<fluid::Valve*>& valves,
+                           fluid::FluidSolver& fluid) {
+  if (valves.empty()) return;  // a checkpoint without valves may predate these records
+  const std::size_t n = valves.size();
+  const std::vector<std::int64_t> state = sized(c, "valve.state", c.integers("valve.state"), 2 * n);
+  const std::vector<Real> readings = sized(c, "valve.readings", c.reals("valve.readings"), 2 * n);
+  std::size_t n_events = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if ((state[2 * k] != 0 && state[2 * k] != 1) || state[2 * k + 1] < 0)
+      throw InputError(fmt::format("checkpoint record 'valve.state': valve {} has state {} and {} "
+                                   "events (a state is 0 or 1, the events >= 0)",
+                                   k, state[2 * k], state[2 * k + 1]),
+                       {c.source(), 0, 0});
+    n_events += static_cast<std::size_t>(state[2 * k + 1]);
+  }
+  const std::vector<Real> events = sized(c, "valve.events", c.reals("valve.events"), 2 * n_events);
+  std::size_t e = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    fluid::Valve::History h;
+    h.open = state[2 * k] == 1;
+    h.pressure_difference = readings[2 * k];
+    h.flow_rate = readings[2 * k + 1];
+    for (std::int64_t j = 0; j < state[2 * k + 1]; ++j, ++e)
+      h.events.push_back({events[2 * e], events[2 * e + 1] != 0.0});
+    valves[k]->restore(h, fluid);
+  }
+}
+
 FluidRunProgress restore_fluid_checkpoint(const io::CheckpointFile& c, const FluidSetup& setup,
                                           fluid::FluidSolver& fluid) {
   check_fluid_checkpoint(c, setup);
@@ -293,6 +340,9 @@ FluidRunProgress restore_fluid_checkpoint(const io::CheckpointFile& c, const Flu
   std::vector<fluid::PumpCurveInlet*> pumps;
   for (const auto& pump : setup.pumps) pumps.push_back(pump.get());
   restore_pump_records(c, pumps);
+  std::vector<fluid::Valve*> valves;
+  for (const auto& valve : setup.valves) valves.push_back(valve.get());
+  restore_valve_records(c, valves, fluid);
 
   FluidRunProgress progress;
   const std::vector<std::int64_t> run = sized("run.progress", c.integers("run.progress"), 2);

@@ -2,12 +2,12 @@
 // The checkpoint of a transient fluid run (solver = "fluid"; io/checkpoint_file.hpp; records
 // listed in docs/checkpoint-format.md): the solver's complete state (velocity, pressure, face
 // fluxes and the two old time levels BDF2 needs, gradients, boundary values, porous jump
-// values, the divergence check's reference), each pump inlet's history, and how far the
-// outputs had got (rows of series.csv and of each monitor, the fields.pvd entries), so that a
-// restart continues them without a duplicated or a missing row. A text record says which case
-// it belongs to (the mesh's counts and a hash of its coordinates, the model: dimension, order,
-// algorithm, time scheme, fluid properties, zones, pumps, monitors): a restart with another
-// case is refused naming what differs; [time] and [output] may change.
+// values, the divergence check's reference), each pump inlet's history, each valve's state and
+// events, and how far the outputs had got (rows of series.csv and of each monitor, the
+// fields.pvd entries), so that a restart continues them without a duplicated or a missing row. A
+// text record says which case it belongs to (the mesh's counts and a hash of its coordinates, the
+// model: dimension, order, algorithm, time scheme, fluid properties, zones, pumps, monitors): a
+// restart with another case is refused naming what differs; [time] and [output] may change.
 
 #include <cstdint>
 #include <vector>
@@ -45,6 +45,12 @@ void add_pump_records(io::CheckpointFile& checkpoint,
                       const std::vector<const fluid::PumpCurveInlet*>& pumps);
 void restore_pump_records(const io::CheckpointFile& checkpoint,
                           const std::vector<fluid::PumpCurveInlet*>& pumps);
+// The valves' records (valve.state, valve.readings, valve.events); restoring gives the solver
+// each valve's law. Without valves nothing is read.
+void add_valve_records(io::CheckpointFile& checkpoint,
+                       const std::vector<const fluid::Valve*>& valves);
+void restore_valve_records(const io::CheckpointFile& checkpoint,
+                           const std::vector<fluid::Valve*>& valves, fluid::FluidSolver& fluid);
 
 io::CheckpointFile make_fluid_checkpoint(const FluidSetup& setup, const fluid::FluidSolver& fluid,
                                          const FluidRunProgress& progress);

@@ -92,6 +92,14 @@ void declare_monitor(config::Schema& schema) {
       .default_value("velocity_magnitude")
       .doc("The field.");
 
+  auto valve = family.type(
+      "valve",
+      "The state of a valve zone after each step; columns time, open (1 open, 0 shut: the state "
+      "decided at the end of that step), pressure_difference (the driving dp it measured, Pa), "
+      "flow_rate (through the valve, upstream to downstream; m^3/s, m^2/s per unit depth in 2D). "
+      "Every opening and re-seating is logged with its time.");
+  valve.string("zone").non_empty().required().doc("The [zone.<name>] of type valve.");
+
   auto error = family.type(
       "error_norm",
       "L2 (volume-weighted RMS) and max norms of the difference from an exact solution; columns "

@@ -1,5 +1,6 @@
 // [zone.<name>]: what an internal face zone of the mesh is for the fluid (a zone without a table
-// is an ordinary interior). porous_medium is the porous jump of src/fluid/porous_jump.hpp.
+// is an ordinary interior). porous_medium is the porous jump of src/fluid/porous_jump.hpp, valve
+// the by-pass valve of src/fluid/valve.hpp.
 #include "core/config_schema.hpp"
 
 namespace frazil::app::schema {
@@ -26,6 +27,38 @@ void declare_zone(config::Schema& schema) {
       .non_negative()
       .default_value(0.0)
       .doc("Forchheimer coefficient C2 (0: Darcy only).");
+  auto valve = family.type(
+      "valve",
+      "A by-pass (relief) valve on the zone's faces (src/fluid/valve.hpp): shut, a Darcy "
+      "resistance that leaks 1e-7 of the open flow at the cracking pressure; open, dp = zeta rho "
+      "u_n^2 / 2 (plus a Darcy part of 1e-3 of the cracking pressure at the speed where zeta rho "
+      "u^2 / 2 reaches it). It opens after the step at whose end the driving pressure difference "
+      "(the area-weighted mean of p upstream - p downstream over the sensing zone's faces) is >= "
+      "cracking_pressure, and re-seats after the one where it is < reseat_pressure. Transient "
+      "runs, fluid.order = 1 only.");
+  valve.real("cracking_pressure", "Pa")
+      .positive()
+      .required()
+      .doc("Pressure difference that opens it.");
+  valve.real("reseat_pressure", "Pa")
+      .non_negative()
+      .optional()
+      .doc(
+          "Pressure difference below which it re-seats, <= cracking_pressure (default: "
+          "cracking_pressure).");
+  valve.real("loss_coefficient", "-").positive().required().doc("Loss coefficient zeta when open.");
+  valve.string("upstream_patch")
+      .non_empty()
+      .required()
+      .doc(
+          "A patch on the side the flow comes from (the inlet): it orients the valve's and the "
+          "pressure zone's faces.");
+  valve.string("pressure_zone")
+      .non_empty()
+      .optional()
+      .doc(
+          "The zone (e.g. the porous_medium filter) whose pressure difference drives the valve "
+          "(default: the valve's own).");
 }
 
 }  // namespace frazil::app::schema

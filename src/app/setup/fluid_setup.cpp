@@ -7,6 +7,7 @@
 #include "app/setup/case_expressions.hpp"
 #include "app/setup/mesh_setup.hpp"
 #include "core/config_reader.hpp"
+#include "fluid/zone_upstream_side.hpp"
 #include "linalg/linear_solver.hpp"
 #include "mesh/baffle.hpp"
 #include "mesh/connectivity.hpp"
@@ -57,32 +58,109 @@ void read_time_keys(const config::ResolvedConfig& cfg, FluidSetup& s) {
   s.time = read_time_settings(cfg);
 }
 
-std::vector<PorousZone> read_zones(const config::ResolvedConfig& cfg, const mesh::Mesh& mesh,
-                                   const fluid::FluidParams& params) {
-  std::vector<PorousZone> zones;
+const mesh::FaceZone& find_zone(const config::ResolvedTable& t, const mesh::Mesh& mesh,
+                                const std::string& name, std::string_view key = {}) {
+  const auto found = std::find_if(mesh.face_zones().begin(), mesh.face_zones().end(),
+                                  [&](const mesh::FaceZone& z) { return z.name == name; });
+  if (found != mesh.face_zones().end()) return *found;
   std::vector<std::string> names;
   for (const mesh::FaceZone& z : mesh.face_zones()) names.push_back(z.name);
+  const std::string message =
+      fmt::format("the mesh has no face zone '{}' (zones: {})", name,
+                  names.empty() ? std::string("none") : fmt::format("{}", fmt::join(names, ", ")));
+  throw key.empty() ? t.error(message) : t.error_at(key, message);
+}
+
+struct JumpZones {
+  std::vector<PorousZone> porous;
+  std::vector<std::unique_ptr<fluid::Valve>> valves;
+};
+
+// A valve table, once every porous jump zone's faces are known (they orient its faces).
+std::unique_ptr<fluid::Valve> read_valve(const config::ResolvedTable& t, const mesh::Mesh& mesh,
+                                         const fluid::FluidParams& params,
+                                         const std::vector<Index>& jump_faces,
+                                         const std::vector<std::string>& jump_zones) {
+  fluid::ValveParams v;
+  v.cracking_pressure = t.get_real("cracking_pressure");
+  v.reseat_pressure =
+      t.has("reseat_pressure") ? t.get_real("reseat_pressure") : v.cracking_pressure;
+  v.loss_coefficient = t.get_real("loss_coefficient");
+  if (v.reseat_pressure > v.cracking_pressure)
+    throw t.error_at("reseat_pressure",
+                     fmt::format("{} Pa is above cracking_pressure = {} Pa (a valve re-seats at "
+                                 "or below the pressure that opens it)",
+                                 v.reseat_pressure, v.cracking_pressure));
+  const std::string& patch_name = t.get_string("upstream_patch");
+  const mesh::Patch* patch = mesh.find_patch(patch_name);
+  if (patch == nullptr) {
+    std::vector<std::string> names;
+    for (const mesh::Patch& p : mesh.patches()) names.push_back(p.name);
+    throw t.error_at("upstream_patch", fmt::format("the mesh has no patch '{}' (patches: {})",
+                                                   patch_name, fmt::join(names, ", ")));
+  }
+  auto oriented = [&](const std::string& name, std::string_view key) {
+    fluid::OrientedZone z{name, find_zone(t, mesh, name, key).faces, {}};
+    try {
+      z.upstream_sign = fluid::upstream_signs(mesh, jump_faces, *patch, z.faces);
+    } catch (const InputError& e) {
+      throw t.error_at("upstream_patch", fmt::format("zone '{}': {}", name, e.message()));
+    }
+    return z;
+  };
+  fluid::OrientedZone sensing;
+  if (t.has("pressure_zone")) {
+    const std::string& name = t.get_string("pressure_zone");
+    if (name == t.name() ||
+        std::find(jump_zones.begin(), jump_zones.end(), name) == jump_zones.end())
+      throw t.error_at("pressure_zone",
+                       fmt::format("'{}' is not another porous_medium or valve zone of the case "
+                                   "(those: {})",
+                                   name, fmt::join(jump_zones, ", ")));
+    sensing = oriented(name, "pressure_zone");
+  }
+  try {
+    return std::make_unique<fluid::Valve>(oriented(t.name(), {}), std::move(sensing), v,
+                                          params.density, params.viscosity);
+  } catch (const config::CaseError&) {
+    throw;
+  } catch (const InputError& e) {
+    throw t.error(e.message());
+  }
+}
+
+// The porous_medium and valve zones (porous jump zones of the solver); several of each.
+JumpZones read_zones(const config::ResolvedConfig& cfg, const mesh::Mesh& mesh,
+                     const fluid::FluidParams& params, bool steady) {
+  JumpZones zones;
+  std::vector<const config::ResolvedTable*> valves;
+  std::vector<Index> jump_faces;
+  std::vector<std::string> jump_zones;
   for (const config::ResolvedTable& t : cfg.tables("zone")) {
-    if (t.type() != "porous_medium") continue;
+    if (t.type() != "porous_medium" && t.type() != "valve") continue;
     t.mark_used();
-    const auto found = std::find_if(mesh.face_zones().begin(), mesh.face_zones().end(),
-                                    [&](const mesh::FaceZone& z) { return z.name == t.name(); });
-    if (found == mesh.face_zones().end())
-      throw t.error(fmt::format(
-          "the mesh has no face zone '{}' (zones: {})", t.name(),
-          names.empty() ? std::string("none") : fmt::format("{}", fmt::join(names, ", "))));
-    PorousZone z{t.name(), found->faces, {}};
+    const mesh::FaceZone& found = find_zone(t, mesh, t.name());
+    if (params.order != 1)
+      throw t.error(
+          fmt::format("a {} zone works at fluid.order = 1 only, not {}", t.type(), params.order));
+    jump_faces.insert(jump_faces.end(), found.faces.begin(), found.faces.end());
+    jump_zones.push_back(t.name());
+    if (t.type() == "valve") {
+      if (steady)
+        throw t.error(
+            "a valve zone needs a transient run (fluid.steady = false): it opens and "
+            "re-seats from one time step to the next");
+      valves.push_back(&t);
+      continue;
+    }
+    PorousZone z{t.name(), found.faces, {}};
     z.params.permeability = t.get_real("permeability");
     z.params.thickness = t.get_real("thickness");
     z.params.inertial_resistance = t.get_real("inertial_resistance");
-    if (params.order != 1)
-      throw t.error(
-          fmt::format("a porous_medium zone works at fluid.order = 1 only, not {}", params.order));
-    if (!zones.empty())
-      throw t.error(fmt::format("one porous_medium zone per case for now ({} is the first)",
-                                zones.front().name));
-    zones.push_back(std::move(z));
+    zones.porous.push_back(std::move(z));
   }
+  for (const config::ResolvedTable* t : valves)
+    zones.valves.push_back(read_valve(*t, mesh, params, jump_faces, jump_zones));
   return zones;
 }
 
@@ -139,15 +217,26 @@ FluidSetup build_fluid_setup(const config::ResolvedConfig& cfg) {
     s.initial_velocity = compile_vector_expression(cfg, "initial.velocity", constants);
     s.initial_pressure = compile_expression(cfg, "initial.pressure", constants);
   });
-  collect(problems, [&] { s.porous_zones = read_zones(cfg, *s.mesh, s.params); });
-  collect(problems, [&] { s.monitors = build_monitors(cfg, *s.mesh, s.params.density); });
+  collect(problems, [&] {
+    JumpZones zones = read_zones(cfg, *s.mesh, s.params, s.steady);
+    s.porous_zones = std::move(zones.porous);
+    s.valves = std::move(zones.valves);
+  });
+  collect(problems, [&] {
+    std::vector<const fluid::Valve*> valves;
+    for (const auto& v : s.valves) valves.push_back(v.get());
+    s.monitors = build_monitors(cfg, *s.mesh, s.params.density, valves);
+  });
   if (!problems.empty()) throw config::CaseError(std::move(problems));
   return s;
 }
 
 std::unique_ptr<fluid::FluidSolver> make_fluid_solver(const FluidSetup& s) {
   auto f = std::make_unique<fluid::FluidSolver>(*s.mesh, s.params, *s.boundary);
-  for (const PorousZone& z : s.porous_zones) f->set_porous_jump(z.faces, z.params);
+  std::vector<fluid::PorousJumpZone> zones;
+  for (const PorousZone& z : s.porous_zones) zones.push_back({z.name, z.faces, z.params});
+  for (const auto& valve : s.valves) zones.push_back(valve->porous_jump_zone());
+  if (!zones.empty()) f->set_porous_jumps(std::move(zones));
   if (s.initial_velocity) {
     const expr::VectorExpression u = *s.initial_velocity;
     const expr::Expression p = *s.initial_pressure;
@@ -177,6 +266,12 @@ std::string FluidSetup::summary() const {
       zones.push_back(fmt::format("{} ({} faces)", z.name, z.faces.size()));
     text += fmt::format("  zones    porous medium: {}\n", fmt::join(zones, ", "));
   }
+  for (const auto& v : valves)
+    text += fmt::format(
+        "  valve    {} ({} faces): cracks at {:.6g} Pa across {}, re-seats below {:.6g} Pa, "
+        "zeta = {:.6g}\n",
+        v->name(), v->porous_jump_zone().faces.size(), v->params().cracking_pressure,
+        v->sensing_zone(), v->params().reseat_pressure, v->params().loss_coefficient);
   for (const auto& pump : pumps)
     text += fmt::format("  pump     starts at Q = {:.6g} m^{}/s (inlet area {:.6g} m^{})\n",
                         pump->flow_rate(), mesh->dim(), pump->inlet_area(), mesh->dim() - 1);

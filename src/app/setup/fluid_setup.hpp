@@ -3,7 +3,7 @@
 // anything runs, so that `frazil check` and `frazil run` find the same problems: the mesh
 // ([mesh]), the solver parameters ([fluid]), steady or transient ([time]), the boundary
 // conditions ([boundary.<patch>]), the initial state ([initial]), the face zones
-// ([zone.<name>]) and the monitors ([monitor.<name>]).
+// ([zone.<name>]: porous media, valves, baffles) and the monitors ([monitor.<name>]).
 
 #include <memory>
 #include <optional>
@@ -16,6 +16,7 @@
 #include "core/resolved_config.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "fluid/pump_curve_inlet.hpp"
+#include "fluid/valve.hpp"
 #include "mesh/mesh.hpp"
 
 namespace frazil::app {
@@ -38,6 +39,9 @@ struct FluidSetup {
   std::optional<expr::VectorExpression> initial_velocity;
   std::optional<expr::Expression> initial_pressure;
   std::vector<PorousZone> porous_zones;
+  // [zone.<name>] type = "valve": porous jump zones after the porous media, updated after every
+  // step (fluid/valve.hpp).
+  std::vector<std::unique_ptr<fluid::Valve>> valves;
   std::vector<std::unique_ptr<Monitor>> monitors;
 
   // A few lines for `frazil check` and the log: mesh, solver, patches, zones, monitors.
@@ -48,8 +52,9 @@ struct FluidSetup {
 // and monitors at once).
 FluidSetup build_fluid_setup(const config::ResolvedConfig& config);
 
-// The solver of the set-up: its boundary conditions, porous zones and initial state ([initial],
-// else rest). The set-up must outlive it.
+// The solver of the set-up: its boundary conditions, porous jump zones (the porous media, then
+// the valves in their current state) and initial state ([initial], else rest). The set-up must
+// outlive it.
 std::unique_ptr<fluid::FluidSolver> make_fluid_solver(const FluidSetup& setup);
 
 // FluidParams from [fluid] (density, viscosity, relaxation, tolerances, algorithm, ...).

@@ -45,3 +45,8 @@ frazil_add_test(NAME test_app_divergence_stop LABEL unit
   SOURCES test_divergence_stop.cpp
   LIBS frazil_app_lib)
 target_compile_definitions(test_app_divergence_stop PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
+frazil_add_test(NAME test_app_valve_case LABEL unit
+  SOURCES test_valve_case.cpp
+  LIBS frazil_app_lib)
+# restart_harness.hpp can spawn the executable.
+target_compile_definitions(test_app_valve_case PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
