@@ -49,3 +49,8 @@ frazil_add_test(NAME test_app_coupled_any_mesh LABEL unit
   SOURCES test_coupled_any_mesh.cpp
   LIBS frazil_app_lib)
 target_compile_definitions(test_app_coupled_any_mesh PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
+frazil_add_test(NAME test_app_valve_case LABEL unit
+  SOURCES test_valve_case.cpp
+  LIBS frazil_app_lib)
+# restart_harness.hpp can spawn the executable.
+target_compile_definitions(test_app_valve_case PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
