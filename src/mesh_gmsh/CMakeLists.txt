@@ -8,6 +8,7 @@ add_library(frazil_mesh_gmsh
   model_to_mesh.cpp
   channel_2d.cpp
   pipe_3d.cpp
+  msh_precheck.cpp
   read_msh.cpp
   mesh_geo.cpp
   list_groups.cpp

@@ -1,6 +1,7 @@
 #pragma once
-// Reader for a user's Gmsh .msh file: format 4.1 (ASCII or binary) and 2.2 (ASCII), loaded with
-// Gmsh's own reader (gmsh::open, quiet) and converted to a frazil mesh (model_to_mesh.hpp).
+// Reader for a user's Gmsh .msh file: format 4.1 or 2.2, ASCII or binary, checked for a sound
+// structure (msh_precheck.hpp), loaded with Gmsh's own reader (gmsh::open, quiet) and converted
+// to a frazil mesh (model_to_mesh.hpp).
 //
 // - The mesh dimension d is the highest dimension that has elements (2 or 3). Supported cells:
 //   first-order triangles and quads (2D, in the plane z = 0), tetrahedra, hexahedra, prisms and
@@ -21,11 +22,13 @@
 //   the same for .msh 2.2 and 4.1. Every boundary face must be in some group.
 // - options.scale multiplies every coordinate (1e-3 for a mesh drawn in mm).
 // - Errors are frazil::InputError naming the file: missing file, no "$MeshFormat" header or an
-//   unsupported version, what Gmsh reports for a truncated or inconsistent file (e.g. a node
-//   index out of range), an unsupported element type, a boundary face in no physical group
-//   (with its element and entity), a group of unknown kind, a patch group with internal faces,
-//   a zone group with boundary faces, with roles_from_case a group with both (naming one face
-//   of each), a scale that is not finite and > 0; then the mesh load checks (Mesh::from_csr).
+//   unsupported version, a truncated or inconsistent file (msh_precheck.hpp: counts that do not
+//   match the data, a node index out of range, an unknown element type; with the line and
+//   column, or the byte offset in a binary file), what Gmsh reports, an unsupported element type, a
+//   boundary face in no physical group (with its element and entity), a group of unknown kind, a
+//   patch group with internal faces, a zone group with boundary faces, with roles_from_case a group
+//   with both (naming one face of each), a scale that is not finite and > 0; then the mesh load
+//   checks (Mesh::from_csr).
 
 #include <filesystem>
 #include <string>

@@ -227,7 +227,7 @@ TEST(ReadMalformed, EachErrorNamesTheFileAndTheProblem) {
       Malformed{"bad_version.msh", "unsupported .msh format version 3.0"},
       Malformed{"truncated.msh", "truncated file"},
       Malformed{"truncated_end.msh", "truncated file"},
-      Malformed{"node_out_of_range.msh", "Unknown node 999"},
+      Malformed{"node_out_of_range.msh", "element 1 refers to node 999, which is not in $Nodes"},
       Malformed{"no_physical_group.msh", "of entity (dimension 2, tag 2) is in no physical group"},
       Malformed{"second_order.msh", "'Triangle 6' (Gmsh element type 9)"},
       Malformed{"points_only.msh", "no 2D or 3D elements"},
