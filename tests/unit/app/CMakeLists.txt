@@ -41,3 +41,9 @@ frazil_add_test(NAME test_app_coupled_restart LABEL unit
 # One test stops the built executable with SIGTERM.
 add_dependencies(test_app_coupled_restart frazil)
 target_compile_definitions(test_app_coupled_restart PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
+# The bad-input catalogue (tests/data/bad/): each entry runs the built executable.
+frazil_add_test(NAME test_app_bad_input_catalogue LABEL unit
+  SOURCES test_app_bad_input_catalogue.cpp)
+add_dependencies(test_app_bad_input_catalogue frazil)
+target_compile_definitions(test_app_bad_input_catalogue PRIVATE
+  FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
