@@ -1,21 +1,38 @@
 #include "app/cli.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <CLI/CLI.hpp>
 
 #include "app/commands/commands.hpp"
 #include "app/interrupt.hpp"
 #include "core/config_reader.hpp"
 #include "core/error.hpp"
+#include "core/suggest.hpp"
 #include "frazil/version.hpp"
 
 namespace frazil::app {
 namespace {
 
-int report_command_line_error(const CLI::App& app, const CLI::ParseError& error, std::ostream& out,
-                              std::ostream& err) {
+// CLI11 reports a word that names no command as "A subcommand is required"; say which word.
+std::string unknown_command(CLI::App& app, int argc, const char* const* argv) {
+  if (argc < 2 || argv[1][0] == '-') return {};
+  std::vector<std::string> names;
+  for (const CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) {
+    if (command->get_name() == argv[1]) return {};
+    names.push_back(command->get_name());
+  }
+  const std::optional<std::string> near = closest_match(argv[1], names);
+  return fmt::format("unknown command '{}'{}; the commands are {}", argv[1],
+                     near ? " (did you mean '" + *near + "'?)" : "", fmt::join(names, ", "));
+}
+
+int report_command_line_error(CLI::App& app, const CLI::ParseError& error, int argc,
+                              const char* const* argv, std::ostream& out, std::ostream& err) {
   if (error.get_exit_code() == 0) return app.exit(error, out, err);  // --help, --version
-  err << fmt::format("frazil: error: {} (see frazil --help)\n", error.what());
+  const std::string unknown = unknown_command(app, argc, argv);
+  err << fmt::format("frazil: error: {} (see frazil --help)\n",
+                     unknown.empty() ? std::string(error.what()) : unknown);
   return kExitInvalidInput;
 }
 
@@ -38,7 +55,7 @@ int run_cli(int argc, const char* const* argv, const RunnerRegistry& runners, st
     try {
       app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {
-      return report_command_line_error(app, error, out, err);
+      return report_command_line_error(app, error, argc, argv, out, err);
     }
     return kExitOk;
   } catch (const RunInterrupted& stop) {

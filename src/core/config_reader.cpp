@@ -121,6 +121,20 @@ std::optional<double> as_number(const toml::node& node) {
   return std::nullopt;
 }
 
+// toml++ reports a string that runs to the end of its line as an unescaped control character
+// (the line break), at the line break.
+bool string_left_open(std::string_view text, const SourceLocation& where) {
+  if (where.line <= 0 || where.column <= 0) return false;
+  std::size_t at = 0;
+  for (int line = 1; line < where.line && at != std::string_view::npos; ++line) {
+    at = text.find('\n', at);
+    if (at != std::string_view::npos) ++at;
+  }
+  if (at == std::string_view::npos) return false;
+  at += static_cast<std::size_t>(where.column - 1);
+  return at >= text.size() || text[at] == '\n' || text[at] == '\r';
+}
+
 class Reader {
  public:
   Reader(const Schema& schema, const std::string& source_name)
@@ -137,9 +151,13 @@ class Reader {
     } catch (const toml::parse_error& error) {
       const std::string_view description = error.description();
       const bool redefinition = description.find("redefine") != std::string_view::npos;
-      report(location_of(error.source(), source_name_),
-             fmt::format("TOML syntax error: {}{}", description,
-                         redefinition ? " (a key or table may be defined only once)" : ""));
+      const SourceLocation where = location_of(error.source(), source_name_);
+      report(where, fmt::format("TOML syntax error: {}{}", description,
+                                redefinition ? " (a key or table may be defined only once)"
+                                : description.find("parsing string") != std::string_view::npos &&
+                                        string_left_open(text, where)
+                                    ? " (a quoted string must be closed on its own line)"
+                                    : ""));
       syntax_error_ = true;
       return;
     }

@@ -47,29 +47,38 @@ void check(const std::filesystem::path& geo, const GeoMeshOptions& options) {
 
 // Gmsh's parser starts its messages with "'FILE', line N: ". Plain string search: std::regex
 // trips GCC 12's -Wmaybe-uninitialized under the sanitizers.
-int line_in(const std::filesystem::path& geo, const std::string& error) {
-  if (error.empty() || error.front() != '\'') return 0;
+struct ParserMessage {
+  int line = 0;              // 0 if the message names no line of `geo`
+  std::string without_file;  // the message after that prefix (all of it if there is none)
+};
+
+ParserMessage parser_message(const std::filesystem::path& geo, const std::string& error) {
+  const ParserMessage whole{0, error};
+  if (error.empty() || error.front() != '\'') return whole;
   const std::size_t close = error.find('\'', 1);
   const std::string tag = ", line ";
-  if (close == std::string::npos || error.compare(close + 1, tag.size(), tag) != 0) return 0;
+  if (close == std::string::npos || error.compare(close + 1, tag.size(), tag) != 0) return whole;
   const std::size_t digits = close + 1 + tag.size();
   std::size_t end = digits;
   while (end < error.size() && std::isdigit(static_cast<unsigned char>(error[end]))) ++end;
-  if (end == digits) return 0;
+  if (end == digits) return whole;
   std::error_code ec;
   if (!std::filesystem::equivalent(std::filesystem::path(error.substr(1, close - 1)), geo, ec))
-    return 0;
-  return std::stoi(error.substr(digits, end - digits));
+    return whole;
+  const std::size_t text = error.compare(end, 2, ": ") == 0 ? end + 2 : end;
+  return {std::stoi(error.substr(digits, end - digits)), error.substr(text)};
 }
 
-// The first error is the cause; the others usually follow from it.
+// The first error is the cause; the others usually follow from it. The location already names
+// the file and line, so the message does not repeat them.
 [[noreturn]] void fail(const std::string& what, const std::filesystem::path& geo,
                        const std::vector<std::string>& errors) {
-  std::string message = what + ": " + errors.front();
+  const ParserMessage first = parser_message(geo, errors.front());
+  std::string message = what + ": " + first.without_file;
   if (errors.size() > 1) {
     message += " (and " + std::to_string(errors.size() - 1) + " more Gmsh error(s))";
   }
-  throw InputError(message, SourceLocation{geo.string(), line_in(geo, errors.front())});
+  throw InputError(message, SourceLocation{geo.string(), first.line});
 }
 
 void set_sizes(const GeoMeshOptions& options) {

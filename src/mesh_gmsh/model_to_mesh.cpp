@@ -398,6 +398,11 @@ class Converter {
   mesh::Mesh build() {
     auto boundary = [this](std::span<const Index> fp) -> Index {
       const auto it = faces_.find(key_of(fp));
+      if (it == faces_.end() && groups_.empty()) {
+        fail(std::string("the mesh has no physical groups of dimension ") +
+             (dim_ == 3 ? "2 (Physical Surface)" : "1 (Physical Curve)") +
+             " to name its patches; every boundary face must belong to a patch group");
+      }
       if (it == faces_.end()) {
         fail("boundary " + face_text(fp) + " of " + owner_text(fp) +
              " is in no physical group; every boundary face must belong to a patch group");
