@@ -251,6 +251,10 @@ class MshChecker {
       throw InputError("not a Gmsh .msh file: the first line is not '$MeshFormat'",
                        SourceLocation{source_, 1});
     }
+    if (pos_ == bytes_.size()) {
+      throw InputError("truncated file: it ends inside $MeshFormat, before the version line",
+                       SourceLocation{source_});
+    }
     const std::string line = read_line();
     std::string version;
     int file_type = -1, data_size = 0;
