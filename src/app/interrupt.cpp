@@ -6,6 +6,8 @@
 #include <csignal>
 #include <cstring>
 
+#include "core/unfinished_files.hpp"
+
 namespace frazil::app {
 namespace {
 
@@ -14,11 +16,12 @@ static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a
 
 struct sigaction g_previous_int, g_previous_term;
 
-// Async-signal-safe: an atomic, write(2) and _exit(2) only.
+// Async-signal-safe: an atomic, write(2), unlink(2) and _exit(2) only.
 void on_signal(int signal) {
   if (g_signal.exchange(signal) != 0) {
     constexpr char kNow[] = "\nfrazil: second signal: stopping now\n";
     [[maybe_unused]] const auto n = ::write(STDERR_FILENO, kNow, sizeof kNow - 1);
+    remove_unfinished_files();  // no half-written temporary file stays beside the outputs
     ::_exit(128 + signal);
   }
   constexpr char kSoon[] =

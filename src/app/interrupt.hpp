@@ -3,8 +3,10 @@
 // only sets a flag: the run finishes its step, writes a checkpoint and its outputs and throws
 // RunInterrupted, which `frazil` turns into exit code 128 + signal (130, 143) and a message
 // with the command that continues the run. A second signal ends the process at once with the
-// same code; every output file is written atomically or row by row (series.csv), so none is
-// left truncated, and the last complete checkpoint stays.
+// code of the signal it handles last (two signals at once may be handled in either order);
+// every output file is written atomically or row by row (series.csv), so none is left
+// truncated, the temporary files of writes in progress are removed (core/unfinished_files.hpp),
+// and the last complete checkpoint stays.
 
 #include <filesystem>
 #include <stdexcept>

@@ -14,6 +14,7 @@ add_library(frazil_core
   suggest.cpp
   # run infrastructure
   atomic_file.cpp
+  unfinished_files.cpp
   phase_timers.cpp
   progress.cpp
   results_folder.cpp

@@ -5,7 +5,8 @@
 // commit() flushes, closes and renames over the target; rename(2) within one file system is
 // atomic, so readers see either the old file or the complete new one. An AtomicFile destroyed
 // without commit() (an exception, an early return) removes its temporary file and leaves the
-// target untouched. Safe against the process being killed, not against power loss (no fsync).
+// target untouched. Safe against the process being killed, not against power loss (no fsync);
+// a process ended by a second signal removes its temporary files (unfinished_files.hpp).
 //
 //   AtomicFile out(results / "fields" / "fields_000010.vtu");
 //   out.stream() << header << data;
@@ -16,6 +17,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string_view>
+
+#include "core/unfinished_files.hpp"
 
 namespace frazil {
 
@@ -40,6 +43,7 @@ class AtomicFile {
 
   std::filesystem::path target_;
   std::filesystem::path temporary_;
+  UnfinishedFile unfinished_{temporary_};  // before the file exists, until it is gone
   std::ofstream stream_;
   bool committed_ = false;
 };

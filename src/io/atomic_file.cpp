@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "core/error.hpp"
+#include "core/unfinished_files.hpp"
 
 namespace frazil::io {
 
@@ -34,6 +35,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   tmp_name.push_back('.');
   tmp_name.append(std::to_string(counter++));
   const fs::path tmp = parent / tmp_name;
+  const UnfinishedFile unfinished(tmp);  // removed by a process ended at once by a signal
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) {

@@ -47,3 +47,9 @@ frazil_add_test(NAME test_app_bad_input_catalogue LABEL unit
 add_dependencies(test_app_bad_input_catalogue frazil)
 target_compile_definitions(test_app_bad_input_catalogue PRIVATE
   FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
+# Two signals to the built executable during a run.
+frazil_add_test(NAME test_app_second_signal LABEL unit
+  SOURCES test_app_second_signal.cpp
+  LIBS frazil_io)
+add_dependencies(test_app_second_signal frazil)
+target_compile_definitions(test_app_second_signal PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")

@@ -4,8 +4,8 @@ frazil_add_test(NAME test_core_config LABEL unit
           test_config_families.cpp
   LIBS frazil_core)
 frazil_add_test(NAME test_core_run_infra LABEL unit
-  SOURCES test_atomic_file.cpp test_progress.cpp test_phase_timers.cpp test_series_writer.cpp
-          test_results_folder.cpp
+  SOURCES test_atomic_file.cpp test_unfinished_files.cpp test_progress.cpp test_phase_timers.cpp
+          test_series_writer.cpp test_results_folder.cpp
   LIBS frazil_core)
 frazil_add_test(NAME test_core_expression LABEL unit
   SOURCES test_expression.cpp
