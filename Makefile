@@ -34,12 +34,14 @@ sanitize: deps
 
 fuzz: deps
 	@cmake --preset fuzz >/dev/null
-	@cmake --build --preset fuzz -j $(JOBS) --target fuzz_case_reader fuzz_checkpoint_reader
-	@mkdir -p build/fuzz/corpus build/fuzz/corpus_checkpoint
+	@cmake --build --preset fuzz -j $(JOBS) --target fuzz_case_reader fuzz_checkpoint_reader fuzz_msh_reader
+	@mkdir -p build/fuzz/corpus build/fuzz/corpus_checkpoint build/fuzz/corpus_msh
 	build/fuzz/tests/fuzz/fuzz_case_reader -max_total_time=$${FUZZ_SECONDS:-60} \
 	  -artifact_prefix=build/fuzz/ build/fuzz/corpus tests/fuzz/corpus
 	build/fuzz/tests/fuzz/fuzz_checkpoint_reader -max_total_time=$${FUZZ_SECONDS:-60} \
 	  -artifact_prefix=build/fuzz/checkpoint- build/fuzz/corpus_checkpoint tests/fuzz/corpus_checkpoint
+	build/fuzz/tests/fuzz/fuzz_msh_reader -max_total_time=$${FUZZ_SECONDS:-60} \
+	  -artifact_prefix=build/fuzz/msh- build/fuzz/corpus_msh tests/fuzz/corpus_msh
 
 bench: build
 	@for b in $(BUILD)/bench/bench_*; do echo "== $$b"; $$b --benchmark_min_time=0.2; done
