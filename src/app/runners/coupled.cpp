@@ -149,8 +149,10 @@ void run_coupled(RunContext& context, CoupledSetup& s, const std::string& identi
   coupling::StallMonitor stall(s.stall);
   std::vector<fluid::PumpCurveInlet*> pumps;
   for (const auto& pump : s.fluid.pumps) pumps.push_back(pump.get());
-  const CoupledAnyMeshObjects objects{r.fluid.get(), pumps, r.particles.get(), r.coupled.get(),
-                                      &stall};
+  std::vector<fluid::Valve*> valves;
+  for (const auto& valve : s.fluid.valves) valves.push_back(valve.get());
+  const CoupledAnyMeshObjects objects{r.fluid.get(),     pumps,           valves,
+                                      r.particles.get(), r.coupled.get(), &stall};
 
   Resume resume;
   if (restart != nullptr) {
@@ -215,6 +217,12 @@ void run_coupled(RunContext& context, CoupledSetup& s, const std::string& identi
     }
     for (fluid::PumpCurveInlet* pump : pumps) pump->update(*r.fluid, dt);
     t = step.time;
+    for (fluid::Valve* valve : objects.valves) {
+      if (!valve->update(*r.fluid)) continue;
+      spdlog::info("valve {}: {} at t = {:.6g} s (step {}), dp = {:.6g} Pa across {}",
+                   valve->name(), valve->is_open() ? "opened" : "re-seated", t, n,
+                   valve->pressure_difference(), valve->sensing_zone());
+    }
     done = n;
     const Index injected = r.coupled->injected(), escaped = r.coupled->escaped();
     const Index in_domain = r.particles->store().size();

@@ -33,6 +33,7 @@ io::CheckpointFile make_coupled_any_mesh_checkpoint(const std::string& identity,
   c.add_text("case.identity", identity);
   add_fluid_solver_records(c, *o.fluid);
   add_pump_records(c, std::vector<const fluid::PumpCurveInlet*>(o.pumps.begin(), o.pumps.end()));
+  add_valve_records(c, std::vector<const fluid::Valve*>(o.valves.begin(), o.valves.end()));
   add_particle_records(c, *o.particles);
   add_coupling_records(c, *o.coupled);
   add_stall_records(c, *o.stall);
@@ -53,6 +54,7 @@ CoupledAnyMeshProgress restore_coupled_any_mesh_checkpoint(const io::CheckpointF
   // interpolator from the fluid's velocity.
   restore_fluid_solver_records(c, *o.fluid);
   restore_pump_records(c, o.pumps);
+  restore_valve_records(c, o.valves, *o.fluid);
   restore_particle_records(r, *o.particles);
   restore_coupling_records(r, static_cast<std::size_t>(o.fluid->velocity().size()), *o.coupled);
   restore_stall_records(r, *o.stall);

@@ -1,12 +1,12 @@
 #pragma once
 // The checkpoint of a coupled run on any mesh (runners/coupled.cpp; io/checkpoint_file.hpp;
 // records in docs/checkpoint-format.md): the fluid solver's and the pumps' records as a fluid run
-// writes them (fluid_checkpoint.hpp), the particles, the coupling and its injectors and the stall
-// monitor as the filter case writes them (coupled_records.hpp), and how far the outputs had got
-// (rows of series.csv and of each monitor, the entries of fields.pvd, particles.pvd and
-// contacts.pvd). The case identity names the mesh, the fluid model, zones, pumps and monitors,
-// the particle rules of the patches and filters, the models and each injector: a restart with
-// another case is refused naming what differs; [time] and [output] may change.
+// writes them, and the valves' (fluid_checkpoint.hpp), the particles, the coupling and its
+// injectors and the stall monitor as the filter case writes them (coupled_records.hpp), and how far
+// the outputs had got (rows of series.csv and of each monitor, the entries of fields.pvd,
+// particles.pvd and contacts.pvd). The case identity names the mesh, the fluid model, zones, pumps
+// and monitors, the particle rules of the patches and filters, the models and each injector: a
+// restart with another case is refused naming what differs; [time] and [output] may change.
 
 #include <cstdint>
 #include <string>
@@ -33,6 +33,7 @@ struct CoupledAnyMeshProgress {
 struct CoupledAnyMeshObjects {
   fluid::FluidSolver* fluid = nullptr;
   std::vector<fluid::PumpCurveInlet*> pumps;
+  std::vector<fluid::Valve*> valves;
   particles::ParticleSystem* particles = nullptr;
   coupling::CoupledSystem* coupled = nullptr;
   coupling::StallMonitor* stall = nullptr;
