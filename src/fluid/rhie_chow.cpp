@@ -7,6 +7,13 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
                          FaceFluxPrediction& out, std::span<const Real> pressure_jump,
                          const GradientField* momentum_grad_p) {
   const GradientField& grad_p = momentum_grad_p != nullptr ? *momentum_grad_p : st.grad_p;
+  // With the momentum equation's own gradient G (header), G cancels with the E_f part of the
+  // pressure term and the T_f part takes the least-squares grad p, so that no part of G reaches
+  // the flux through T_f. Faces whose T_f is round-off count as orthogonal (and keep their bits).
+  const bool own_gradient = momentum_grad_p != nullptr;
+  auto non_orthogonal = [&](Index f) {
+    return g.t_vec[f].squaredNorm() > 1e-20 * mesh.face_area_vector(f).squaredNorm();
+  };
   const Index nc = mesh.n_cells();
   const Index nf = mesh.n_faces();
   const Index ni = mesh.n_internal_faces();
@@ -84,7 +91,10 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
     if (high_order_p) {
       out.flux[f] = rho * uf.dot(s) - out.p_coeff[f] * pressure_jump[f] + memory(f, tc_f / a_f);
     } else {
-      out.flux[f] = rho * uf.dot(s) - out.p_coeff[f] * (st.p[N] - st.p[P]) + rho * df * gp.dot(e) +
+      Real gp_e = gp.dot(e);
+      if (own_gradient && non_orthogonal(f))
+        gp_e += (gp - (w * st.grad_p[P] + (1.0 - w) * st.grad_p[N])).dot(g.t_vec[f]);
+      out.flux[f] = rho * uf.dot(s) - out.p_coeff[f] * (st.p[N] - st.p[P]) + rho * df * gp_e +
                     memory(f, tc_f / a_f);
     }
     // Face-velocity corrections (header): skewness, x'_f -> x_f with the interpolated gradient,
@@ -134,8 +144,10 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
         if (fixed && sys.consistent) {
           out.p_coeff[f] = rho * mesh.cell_volume(P) / sys.consistent_diag(P) * g.coeff[f];
         }
+        Real gp_e = grad_p[P].dot(e);
+        if (own_gradient && non_orthogonal(f)) gp_e += (grad_p[P] - st.grad_p[P]).dot(g.t_vec[f]);
         out.flux[f] = rho * ustar[P].dot(s) - rho * df * g.coeff[f] * (pb - st.p[P]) +
-                      rho * df * grad_p[P].dot(e) + memory(f, sys.time_coeff[P] / sys.a_tilde[P]);
+                      rho * df * gp_e + memory(f, sys.time_coeff[P] / sys.a_tilde[P]);
         // grad u . n = 0 holds the face value at the foot x_P' = x_f - delta n of the normal
         // line through x_f, not at x_P: u_f = u_P + grad u_P . (r_P - (r_P . n) n). The offset
         // is 0 on quads/hexes and O(h) on split triangles/tets, where the flux of u_P alone

@@ -90,9 +90,12 @@ struct FaceFluxPrediction {
 // out: weighting by it destabilises the coupled filter case (docs/validation/coupling.md §7.1).
 //
 // h_rest_by_a: H'/a~ per cell (without the old-time and relaxation parts), as compute_hbya gives.
-// momentum_grad_p: the cell pressure gradient of the momentum equation when it is not
-// state.grad_p (FluidParams::cell_velocity_from_fluxes); it enters u*_f and the interpolated
-// gradient of the pressure term, so the two still cancel for a linear p.
+// momentum_grad_p: the cell pressure gradient G of the momentum equation when it is not
+// state.grad_p (FluidParams::cell_velocity_from_fluxes). It enters u*_f and the E_f part of the
+// pressure term, so the two still cancel for a linear p; the T_f part keeps the least-squares
+// grad p, i.e. the bracket reads (G_f . S_f - (grad p)_f . T_f) - |S|^2/(d.S) (p_N - p_P). With
+// G_f . E_f there, G would come back through T_f: G is rebuilt from the fluxes, and on
+// tetrahedra (T_f up to 2.2 |S_f|) that loop diverged (docs/validation/coupling.md §7.4).
 void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& geom, Real density,
                          const MomentumSystem& sys, const FluidState& state,
                          const VectorField& h_rest_by_a, FaceFluxPrediction& out,
