@@ -407,9 +407,12 @@ const GradientField& FluidSolver::momentum_pressure_gradient() const {
 // Balanced form (method.md §2.3): u_c from the corrected face fluxes, and the gradient G that
 // makes the momentum equation hold for it, u = HbyA - (V/a~_i) G, for the next predictor and
 // Rhie–Chow prediction. p, its gradient and the fluxes are those of the pressure correction.
+// The fit takes out the linear variation of u with the gradients of this outer iteration's
+// predictor: on tetrahedra the plain fit loses O(h grad u), which a~/V ~ rho/dt would turn into
+// a spurious G.
 void FluidSolver::rebuild_velocity_from_fluxes() {
   const mesh::Mesh& m = *mesh_;
-  reconstruct_velocity_from_fluxes(m, params_.density, state_.flux, state_.u);
+  reconstruct_velocity_from_fluxes(m, params_.density, state_.flux, state_.grad_u, state_.u);
   momentum_grad_p_.assign(static_cast<std::size_t>(m.n_cells()), Vec3::Zero());
   for (int i = 0; i < m.dim(); ++i) {
     for (Index c = 0; c < m.n_cells(); ++c) {
