@@ -15,3 +15,5 @@ frazil_add_test(NAME test_fluid_inlet_profiles LABEL unit
   LIBS frazil_fluid frazil_mesh_gmsh)
 frazil_add_test(NAME test_fluid_baffle LABEL unit SOURCES test_baffle_flow.cpp LIBS frazil_fluid)
 frazil_add_test(NAME test_fluid_total_pressure LABEL unit SOURCES test_total_pressure_inlet.cpp LIBS frazil_fluid)
+frazil_add_test(NAME test_fluid_flux_velocity_reconstruction_linear LABEL unit
+  SOURCES test_flux_velocity_reconstruction_linear.cpp LIBS frazil_fluid)
