@@ -3,7 +3,10 @@
 //   (cases/filter2d/case_any_mesh.toml) moves its particles exactly as the built-in filter case
 //   (cases/filter2d/case.toml) does: the counts, the contact solver, the fluid's iterations and
 //   residuals of every step are the same numbers, and so are the deposit's count and the
-//   pressure drop and flow rate of the named-patch monitors;
+//   pressure drop and flow rate of the named-patch monitors; a restarted run writes the same
+//   bytes as an uninterrupted one;
+// - a 3D pipe with a filter disk (the mesh's faces and a collapsed plane hold the particles)
+//   runs, balances its particle counts, and builds a deposit on the filter;
 // - `frazil check` finds the case's mistakes before a run: an injector on a patch the mesh does
 //   not have, a deposit monitor on a zone that is not a filter, particles too large for the
 //   cells, a sieve without its cut diameter.
@@ -136,16 +139,16 @@ TEST_F(CoupledAnyMesh, ACheckpointOfAnotherCaseIsRefusedNamingWhatDiffers) {
 }
 
 // A pipe of 25 mm diameter and 2 cm length with a filter disk 5 mm from the inlet, fuel at
-// 0.2 m/s with 50 000 ppm of ice.
+// 0.2 m/s with 50 000 ppm of ice: the first particles reach the filter within the run.
 constexpr const char* kPipe = R"(
 [case]
 name = "pipe_filter"
 solver = "coupled"
 [time]
 dt = 1e-3
-steps = 60
+steps = 30
 [output]
-every_steps = 60
+every_steps = 30
 figures = false
 [physics]
 gravity = [0.0, -9.81, 0.0]
@@ -177,6 +180,28 @@ concentration_ppm = 50000.0
 type = "deposit"
 zone = "filter"
 )";
+
+TEST_F(CoupledAnyMesh, APipeWithAFilterDiskRunsAndBuildsADeposit) {
+  std::ofstream(dir_ / "case.toml") << kPipe;
+  const fs::path results = dir_ / "results";
+  const testing::CliResult r = testing::run_in_process(
+      {"run", (dir_ / "case.toml").string(), "--out", results.string()}, default_runners());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const CsvTable series = CsvTable::read(results / "series.csv");
+  ASSERT_EQ(series.n_rows(), 30u);
+  const std::vector<double> injected = values(series, "injected"),
+                            in_domain = values(series, "in_domain"),
+                            escaped = values(series, "escaped");
+  EXPECT_GT(injected.back(), 100);
+  for (std::size_t k = 0; k < series.n_rows(); ++k)
+    EXPECT_EQ(injected[k], in_domain[k] + escaped[k]) << "row " << k;
+  // Few leave, back through the inlet, pushed by the crowd there (the filter stops the others).
+  EXPECT_LT(escaped.back(), injected.back() / 100);
+  const CsvTable cake = CsvTable::read(results / "monitors" / "cake.csv");
+  EXPECT_GT(cake.column("captured").back(), 0);
+  EXPECT_GT(cake.column("thickness_max").back(), 2 * 150e-6);
+  EXPECT_TRUE(fs::exists(results / "particles.pvd"));
+}
 
 // `frazil check` on the 3D pipe with one mistake each: the message names the key and says what
 // is allowed.
