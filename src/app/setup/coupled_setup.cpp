@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "app/setup/collect_problems.hpp"
 #include "app/setup/particle_setup.hpp"
 #include "core/config_reader.hpp"
 #include "core/suggest.hpp"
@@ -17,17 +18,6 @@ using particles::PlaneInteraction;
 // The seed of an injector that gives none: the paper's, plus its rank, so that two injectors
 // do not draw the same sequence.
 constexpr std::uint64_t kDefaultSeed = 20140401;
-
-template <class Build>
-void collect(std::vector<config::Diagnostic>& problems, Build&& build) {
-  try {
-    build();
-  } catch (const config::CaseError& e) {
-    problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
-  } catch (const InputError& e) {
-    problems.push_back({e.where(), e.message()});
-  }
-}
 
 // Inlets and outlets let the particles go; walls, slip and symmetry patches hold them.
 PlaneInteraction default_interaction(const std::string& boundary_type) {
@@ -244,16 +234,16 @@ CoupledSetup build_coupled_setup(const config::ResolvedConfig& cfg, const RunSet
     throw cfg.error_at("fluid.steady", "a coupled run is transient: must be false");
   const mesh::Mesh& mesh = *s.fluid.mesh;
   std::vector<config::Diagnostic> problems;
-  collect(problems, [&] {
+  collect_problems(problems, [&] {
     s.particles.dim = mesh.dim();
     apply_coupled_model_keys(cfg, run, s.fluid.params, s.particles, s.coupling);
     s.stall = read_stall_limits(cfg, s.fluid.params);
   });
-  collect(problems, [&] { s.particle_rules = patch_rules(cfg, mesh); });
-  collect(problems, [&] { read_filters(cfg, s); });
+  collect_problems(problems, [&] { s.particle_rules = patch_rules(cfg, mesh); });
+  collect_problems(problems, [&] { read_filters(cfg, s); });
   const auto& tables = cfg.tables("injector");
   for (std::size_t k = 0; k < tables.size(); ++k) {
-    collect(problems, [&] {
+    collect_problems(problems, [&] {
       s.injectors.push_back(read_injector(tables[k], mesh, k));
       check_particle_size(mesh, tables[k], s.injectors.back().r_max, s.warnings);
     });
@@ -271,7 +261,7 @@ CoupledSetup build_coupled_setup(const config::ResolvedConfig& cfg, const RunSet
     problems.push_back({SourceLocation{cfg.source_name(), 0, 0},
                         "a coupled case needs at least one [injector.<name>] table (type = "
                         "\"patch\", patch = the patch the particles enter through)"});
-  collect(problems, [&] { read_deposit_monitors(cfg, s); });
+  collect_problems(problems, [&] { read_deposit_monitors(cfg, s); });
   if (!problems.empty()) throw config::CaseError(std::move(problems));
 
   s.upstream_point = patch_centroid(mesh, *mesh.find_patch(s.injectors.front().patch));

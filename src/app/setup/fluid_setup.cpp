@@ -5,6 +5,7 @@
 #include "app/monitors/monitor_factory.hpp"
 #include "app/setup/boundary_setup.hpp"
 #include "app/setup/case_expressions.hpp"
+#include "app/setup/collect_problems.hpp"
 #include "app/setup/mesh_setup.hpp"
 #include "core/config_reader.hpp"
 #include "fluid/zone_upstream_side.hpp"
@@ -183,17 +184,6 @@ std::vector<std::string> cut_baffles(const config::ResolvedConfig& cfg,
   return sides;
 }
 
-template <class Build>
-void collect(std::vector<config::Diagnostic>& problems, Build&& build) {
-  try {
-    build();
-  } catch (const config::CaseError& e) {
-    problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
-  } catch (const InputError& e) {
-    problems.push_back({e.where(), e.message()});
-  }
-}
-
 }  // namespace
 
 FluidSetup build_fluid_setup(const config::ResolvedConfig& cfg) {
@@ -202,14 +192,14 @@ FluidSetup build_fluid_setup(const config::ResolvedConfig& cfg) {
   s.params = read_fluid_params(cfg);
   std::vector<config::Diagnostic> problems;
   std::vector<std::string> baffle_sides;
-  collect(problems, [&] { baffle_sides = cut_baffles(cfg, s.mesh); });
-  collect(problems, [&] { read_time_keys(cfg, s); });
-  collect(problems, [&] {
+  collect_problems(problems, [&] { baffle_sides = cut_baffles(cfg, s.mesh); });
+  collect_problems(problems, [&] { read_time_keys(cfg, s); });
+  collect_problems(problems, [&] {
     BoundarySetup b = build_boundary_conditions(cfg, *s.mesh, s.params.density, baffle_sides);
     s.boundary = std::make_unique<fluid::BoundaryConditions>(std::move(b.conditions));
     s.pumps = std::move(b.pumps);
   });
-  collect(problems, [&] {
+  collect_problems(problems, [&] {
     const bool given = cfg.entry("initial.velocity").origin != config::Origin::default_value ||
                        cfg.entry("initial.pressure").origin != config::Origin::default_value;
     if (!given) return;
@@ -217,12 +207,12 @@ FluidSetup build_fluid_setup(const config::ResolvedConfig& cfg) {
     s.initial_velocity = compile_vector_expression(cfg, "initial.velocity", constants);
     s.initial_pressure = compile_expression(cfg, "initial.pressure", constants);
   });
-  collect(problems, [&] {
+  collect_problems(problems, [&] {
     JumpZones zones = read_zones(cfg, *s.mesh, s.params, s.steady);
     s.porous_zones = std::move(zones.porous);
     s.valves = std::move(zones.valves);
   });
-  collect(problems, [&] {
+  collect_problems(problems, [&] {
     std::vector<const fluid::Valve*> valves;
     for (const auto& v : s.valves) valves.push_back(v.get());
     s.monitors = build_monitors(cfg, *s.mesh, s.params.density, valves);
