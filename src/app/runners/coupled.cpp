@@ -86,7 +86,6 @@ struct CoupledRun {
   std::unique_ptr<particles::ParticleSystem> particles;
   coupling::ParticleBoundaries boundaries;
   std::unique_ptr<coupling::CoupledSystem> coupled;
-  std::vector<DepositMonitor*> deposits;  // among setup.fluid.monitors
 };
 
 CoupledRun build_run(CoupledSetup& s, Real dt) {
@@ -113,7 +112,6 @@ CoupledRun build_run(CoupledSetup& s, Real dt) {
                                   s.upstream_point, params);
     auto monitor = std::make_unique<DepositMonitor>(d.name, d.every_steps, std::move(deposit),
                                                     *r.particles, *r.coupled, dt, mesh.dim());
-    r.deposits.push_back(monitor.get());
     s.fluid.monitors.push_back(std::move(monitor));
   }
   return r;
