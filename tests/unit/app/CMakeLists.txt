@@ -56,13 +56,14 @@ frazil_add_test(NAME test_app_valve_case LABEL unit
 target_compile_definitions(test_app_valve_case PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
 # The bad-input catalogue (tests/data/bad/): each entry runs the built executable.
 frazil_add_test(NAME test_app_bad_input_catalogue LABEL unit
-  SOURCES test_app_bad_input_catalogue.cpp)
+  SOURCES test_app_bad_input_catalogue.cpp
+  LIBS frazil_app_lib)
 add_dependencies(test_app_bad_input_catalogue frazil)
 target_compile_definitions(test_app_bad_input_catalogue PRIVATE
   FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
 # Two signals to the built executable during a run.
 frazil_add_test(NAME test_app_second_signal LABEL unit
   SOURCES test_app_second_signal.cpp
-  LIBS frazil_io)
+  LIBS frazil_app_lib frazil_io)
 add_dependencies(test_app_second_signal frazil)
 target_compile_definitions(test_app_second_signal PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")

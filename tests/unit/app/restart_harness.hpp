@@ -51,9 +51,10 @@ inline void expect_same_results(const std::filesystem::path& a, const std::files
   EXPECT_TRUE(ca == slurp(io::checkpoint_path(b, last_step))) << "final checkpoints differ";
 }
 
-// Starts the built `frazil` with `args`, its stdout and stderr into files; returns the pid.
+// Starts the built `frazil` with `args`, its stdout and stderr into files, in the folder `cwd`
+// (empty: this process's); returns the pid.
 inline pid_t spawn(const std::vector<std::string>& args, const std::filesystem::path& out,
-                   const std::filesystem::path& err) {
+                   const std::filesystem::path& err, const std::filesystem::path& cwd = {}) {
   const pid_t pid = ::fork();
   if (pid == 0) {
     std::vector<char*> argv;
@@ -62,7 +63,8 @@ inline pid_t spawn(const std::vector<std::string>& args, const std::filesystem::
     std::vector<std::string> copy = args;
     for (std::string& a : copy) argv.push_back(a.data());
     argv.push_back(nullptr);
-    if (!std::freopen(out.c_str(), "w", stdout) || !std::freopen(err.c_str(), "w", stderr)) {
+    if ((!cwd.empty() && ::chdir(cwd.c_str()) != 0) || !std::freopen(out.c_str(), "w", stdout) ||
+        !std::freopen(err.c_str(), "w", stderr)) {
       ::_exit(127);
     }
     ::execv(exe.c_str(), argv.data());

@@ -21,10 +21,13 @@
 #include <thread>
 #include <vector>
 
+#include "restart_harness.hpp"
+
 namespace frazil::app {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::slurp;
 
 const fs::path kCatalogueDir = fs::path(FRAZIL_TEST_DATA_DIR) / "bad";
 
@@ -83,13 +86,6 @@ std::string substitute(std::string text, const fs::path& out) {
   return text;
 }
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // Every file under `folder` (relative path -> bytes).
 std::map<std::string, std::string> snapshot(const fs::path& folder) {
   std::map<std::string, std::string> files;
@@ -111,20 +107,7 @@ struct Outcome {
 Outcome run_frazil(const std::vector<std::string>& args, const fs::path& cwd,
                    const fs::path& capture) {
   const fs::path out_file = capture.string() + ".out", err_file = capture.string() + ".err";
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::string exe = FRAZIL_EXECUTABLE;
-    std::vector<std::string> copy = args;
-    std::vector<char*> argv{exe.data()};
-    for (std::string& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (::chdir(cwd.c_str()) != 0 || !std::freopen(out_file.c_str(), "w", stdout) ||
-        !std::freopen(err_file.c_str(), "w", stderr)) {
-      ::_exit(127);
-    }
-    ::execv(exe.c_str(), argv.data());
-    ::_exit(127);
-  }
+  const pid_t pid = testing::spawn(args, out_file, err_file, cwd);
   Outcome outcome;
   int status = 0;
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(1);

@@ -23,6 +23,7 @@
 
 #include "core/error.hpp"
 #include "io/checkpoint_file.hpp"
+#include "restart_harness.hpp"
 
 namespace frazil::app {
 namespace {
@@ -165,24 +166,6 @@ void expect_every_file_whole(const fs::path& results) {
   EXPECT_GE(checkpoints, 1u) << "the checkpoint of step 5 at least";
 }
 
-// Starts the built `frazil` with `args`, stdout and stderr to files; returns the pid.
-pid_t spawn(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::string exe = FRAZIL_EXECUTABLE;
-    std::vector<std::string> copy = args;
-    std::vector<char*> argv{exe.data()};
-    for (std::string& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    if (!std::freopen(out.c_str(), "w", stdout) || !std::freopen(err.c_str(), "w", stderr)) {
-      ::_exit(127);
-    }
-    ::execv(exe.c_str(), argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
 class SecondSignal : public ::testing::TestWithParam<int> {};
 
 TEST_P(SecondSignal, StopsAtOnceAndLeavesEveryFileWhole) {
@@ -195,8 +178,8 @@ TEST_P(SecondSignal, StopsAtOnceAndLeavesEveryFileWhole) {
   const fs::path kase = dir / "case.toml", results = dir / "results";
   std::ofstream(kase) << kCase;
 
-  const pid_t pid =
-      spawn({"run", kase.string(), "--out", results.string()}, dir / "out.txt", dir / "err.txt");
+  const pid_t pid = testing::spawn({"run", kase.string(), "--out", results.string()},
+                                   dir / "out.txt", dir / "err.txt");
   ASSERT_GT(pid, 0);
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (lines_of(results / "series.csv") < 7 && std::chrono::steady_clock::now() < give_up) {
