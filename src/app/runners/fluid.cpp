@@ -202,11 +202,12 @@ TransientEnd step_in_time(RunContext& context, FluidSetup& s, fluid::FluidSolver
   // The state after the last step that went well: when a step fails (divergence), it is
   // written as a checkpoint and as the last entry of fields.pvd.
   std::optional<io::CheckpointFile> last_good;
+  const std::string identity = fluid_case_identity(s);
   for (long n = first; n <= steps; ++n) {
     {
       auto t = context.timers.scope("checkpoint");
       last_good = make_fluid_checkpoint(
-          s, f,
+          identity, s, f,
           FluidRunProgress{n - 1, static_cast<std::int64_t>(series->rows_written()),
                            monitors.recordings(), output.entries()});
     }
@@ -246,7 +247,8 @@ TransientEnd step_in_time(RunContext& context, FluidSetup& s, fluid::FluidSolver
       auto t = context.timers.scope("checkpoint");
       const FluidRunProgress at{n, static_cast<std::int64_t>(series->rows_written()),
                                 monitors.recordings(), output.entries()};
-      end.checkpoint = io::write_checkpoint(context.results, n, make_fluid_checkpoint(s, f, at));
+      end.checkpoint =
+          io::write_checkpoint(context.results, n, make_fluid_checkpoint(identity, s, f, at));
       schedule.written();
     }
     if (end.signal != 0) {

@@ -229,10 +229,11 @@ void add_valve_records(io::CheckpointFile& c, const std::vector<const fluid::Val
   c.add("valve.events", events);
 }
 
-io::CheckpointFile make_fluid_checkpoint(const FluidSetup& setup, const fluid::FluidSolver& fluid,
+io::CheckpointFile make_fluid_checkpoint(const std::string& identity, const FluidSetup& setup,
+                                         const fluid::FluidSolver& fluid,
                                          const FluidRunProgress& progress) {
   io::CheckpointFile c;
-  c.add_text("case.identity", fluid_case_identity(setup));
+  c.add_text("case.identity", identity);
   add_fluid_solver_records(c, fluid);
   std::vector<const fluid::PumpCurveInlet*> pumps;
   for (const auto& pump : setup.pumps) pumps.push_back(pump.get());

@@ -52,7 +52,9 @@ void add_valve_records(io::CheckpointFile& checkpoint,
 void restore_valve_records(const io::CheckpointFile& checkpoint,
                            const std::vector<fluid::Valve*>& valves, fluid::FluidSolver& fluid);
 
-io::CheckpointFile make_fluid_checkpoint(const FluidSetup& setup, const fluid::FluidSolver& fluid,
+// `identity`: fluid_case_identity(setup), computed once per run (it hashes the mesh).
+io::CheckpointFile make_fluid_checkpoint(const std::string& identity, const FluidSetup& setup,
+                                         const fluid::FluidSolver& fluid,
                                          const FluidRunProgress& progress);
 
 // Throws InputError naming the file when the checkpoint is from another case: every line of
