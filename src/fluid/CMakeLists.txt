@@ -6,6 +6,7 @@ add_library(frazil_fluid
   flat_patch.cpp
   fluid_params.cpp
   fluid_solver.cpp
+  balanced_form_weight.cpp
   flux_velocity_reconstruction.cpp
   fv_geometry.cpp
   fv_pattern.cpp

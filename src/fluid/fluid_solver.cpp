@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "fluid/balanced_form_weight.hpp"
 #include "fluid/flux_velocity_reconstruction.hpp"
 #include "fluid/mls_flux_correction.hpp"
 #include "fluid/mls_gradient.hpp"
@@ -426,18 +427,38 @@ const GradientField& FluidSolver::momentum_pressure_gradient() const {
   return own ? momentum_grad_p_ : state_.grad_p;
 }
 
-// Balanced form (method.md §2.3): u_c from the corrected face fluxes, and the gradient G that
-// makes the momentum equation hold for it, u = HbyA - (V/a~_i) G, for the next predictor and
-// Rhie–Chow prediction. p, its gradient and the fluxes are those of the pressure correction.
-// The fit takes out the linear variation of u with the gradients of this outer iteration's
-// predictor: on tetrahedra the plain fit loses O(h grad u), which a~/V ~ rho/dt would turn into
-// a spurious G.
+// Cell velocities from the corrected face fluxes (method.md §2.3), and the gradient G that
+// makes the momentum equation hold for them, u = HbyA - (V/a~_i) G, for the next predictor and
+// Rhie–Chow prediction. Two rebuilds, blended per cell by balanced_form_weight:
+//  - full flux, u_full = fit of F (linear variation with this outer iteration's grad u taken
+//    out: on tetrahedra the plain fit loses O(h grad u), which a~/V ~ rho/dt would turn into a
+//    spurious G). Beside a deposit the cells carry the flow rate the faces carry (no jets).
+//  - balanced, u_bal = HbyA + fit of (F - F^H), F^H the flux of HbyA: only the pressure part
+//    of the fluxes is rebuilt, so the fit's error on HbyA does not enter G. In clear fluid on
+//    tetrahedra the full-flux fit's O(h^2) error, times a~/V, set a pressure several times the
+//    fluid solver's (docs/validation/coupling.md §7.4).
 void FluidSolver::rebuild_velocity_from_fluxes() {
   const mesh::Mesh& m = *mesh_;
+  const Index nc = m.n_cells();
+  const std::vector<Real> weight = balanced_form_weight(m, momentum_, state_.source_implicit);
   reconstruct_velocity_from_fluxes(m, params_.density, state_.flux, state_.grad_u, state_.u);
-  momentum_grad_p_.assign(static_cast<std::size_t>(m.n_cells()), Vec3::Zero());
+  if (std::any_of(weight.begin(), weight.end(), [](Real w) { return w > 0.0; })) {
+    std::vector<Real> pressure_flux(state_.flux.size());
+    for (std::size_t f = 0; f < pressure_flux.size(); ++f)
+      pressure_flux[f] = state_.flux[f] - prediction_.flux_without_pressure[f];
+    VectorField u_pressure(nc);
+    reconstruct_velocity_from_fluxes(m, params_.density, pressure_flux, u_pressure);
+    for (int i = 0; i < m.dim(); ++i) {
+      for (Index c = 0; c < nc; ++c) {
+        const Real w = weight[static_cast<std::size_t>(c)];
+        if (w == 0.0) continue;
+        state_.u[i][c] = (1.0 - w) * state_.u[i][c] + w * (hbya_[i][c] + u_pressure[i][c]);
+      }
+    }
+  }
+  momentum_grad_p_.assign(static_cast<std::size_t>(nc), Vec3::Zero());
   for (int i = 0; i < m.dim(); ++i) {
-    for (Index c = 0; c < m.n_cells(); ++c) {
+    for (Index c = 0; c < nc; ++c) {
       momentum_grad_p_[c][i] =
           (hbya_[i][c] - state_.u[i][c]) * momentum_.diag(i, c) / m.cell_volume(c);
     }
@@ -454,6 +475,7 @@ void FluidSolver::correct(Real alpha_p, IterationReport& report) {
   }
   compute_hbya(m, momentum_, state_.u, h_rest_by_a_, hbya_);
   if (!mls_flux_) {
+    prediction_.want_flux_without_pressure = params_.cell_velocity_from_fluxes;
     predict_face_fluxes(m, geom_, params_.density, momentum_, state_, h_rest_by_a_, prediction_, {},
                         &momentum_pressure_gradient());
   } else {

@@ -25,14 +25,18 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
   out.flux.assign(static_cast<std::size_t>(nf), 0.0);
   out.p_coeff.assign(static_cast<std::size_t>(nf), 0.0);
   out.d_face.assign(static_cast<std::size_t>(nf), 0.0);
+  const bool split = out.want_flux_without_pressure;
+  if (split) out.flux_without_pressure.assign(static_cast<std::size_t>(nf), 0.0);
 
   // Predictor velocity u* = HbyA - (V/a~_i) grad p (all parts of H, per component diagonal).
+  // u_pressure: its part -(V/a~_i) grad p, kept apart for F^H.
   std::vector<Vec3> ustar(static_cast<std::size_t>(nc), Vec3::Zero());
+  std::vector<Vec3> u_pressure(static_cast<std::size_t>(nc), Vec3::Zero());
   for (Index c = 0; c < nc; ++c) {
     for (int i = 0; i < dim; ++i) {
       const Real ad = sys.diag(i, c);
-      ustar[c][i] = h[i][c] + (sys.rhs_time[i][c] + sys.rhs_relax[i][c]) / ad -
-                    mesh.cell_volume(c) / ad * grad_p[c][i];
+      u_pressure[c][i] = -mesh.cell_volume(c) / ad * grad_p[c][i];
+      ustar[c][i] = h[i][c] + (sys.rhs_time[i][c] + sys.rhs_relax[i][c]) / ad + u_pressure[c][i];
     }
   }
   // Owner weight of the velocity interpolation across a porous-sink jump (method.md §2.3;
@@ -88,15 +92,19 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
     const Vec3 e = s - g.t_vec[f];  // E_f = |S|^2/(d.S) d
     out.d_face[f] = df;
     out.p_coeff[f] = rho * df * g.coeff[f];
+    Real pressure_terms = 0.0;  // for F^H
     if (high_order_p) {
       out.flux[f] = rho * uf.dot(s) - out.p_coeff[f] * pressure_jump[f] + memory(f, tc_f / a_f);
+      pressure_terms = -out.p_coeff[f] * pressure_jump[f];
     } else {
       Real gp_e = gp.dot(e);
       if (own_gradient && non_orthogonal(f))
         gp_e += (gp - (w * st.grad_p[P] + (1.0 - w) * st.grad_p[N])).dot(g.t_vec[f]);
       out.flux[f] = rho * uf.dot(s) - out.p_coeff[f] * (st.p[N] - st.p[P]) + rho * df * gp_e +
                     memory(f, tc_f / a_f);
+      pressure_terms = rho * df * gp_e - out.p_coeff[f] * (st.p[N] - st.p[P]);
     }
+    if (split) pressure_terms += rho * (ws * u_pressure[P] + (1.0 - ws) * u_pressure[N]).dot(s);
     // Face-velocity corrections (header): skewness, x'_f -> x_f with the interpolated gradient,
     // and at order 1 the Hermite term -1/2 w (1 - w) (grad u_N - grad u_P) . d; both added with
     // kappa_f = (alpha a~_f - beta0 (rho V/dt)_f)/a~_f = a0_f/a~_f so that the converged defect
@@ -122,6 +130,7 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
       const Real ac_f = w * sys.consistent_diag(P) + (1.0 - w) * sys.consistent_diag(N);
       out.p_coeff[f] = rho * v_f / ac_f * g.coeff[f];
     }
+    if (split) out.flux_without_pressure[f] = out.flux[f] - pressure_terms;
   }
   for (Index f = ni; f < nf; ++f) {
     const auto fb = static_cast<std::size_t>(f - ni);
@@ -130,6 +139,7 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
     switch (st.boundary.velocity_kind[fb]) {
       case FaceVelocityBc::dirichlet:
         out.flux[f] = rho * st.boundary.velocity[fb].dot(s);
+        if (split) out.flux_without_pressure[f] = out.flux[f];
         break;
       case FaceVelocityBc::symmetry:
         out.flux[f] = 0.0;
@@ -148,6 +158,8 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
         if (own_gradient && non_orthogonal(f)) gp_e += (grad_p[P] - st.grad_p[P]).dot(g.t_vec[f]);
         out.flux[f] = rho * ustar[P].dot(s) - rho * df * g.coeff[f] * (pb - st.p[P]) +
                       rho * df * gp_e + memory(f, sys.time_coeff[P] / sys.a_tilde[P]);
+        const Real pressure_terms =
+            rho * u_pressure[P].dot(s) - rho * df * g.coeff[f] * (pb - st.p[P]) + rho * df * gp_e;
         // grad u . n = 0 holds the face value at the foot x_P' = x_f - delta n of the normal
         // line through x_f, not at x_P: u_f = u_P + grad u_P . (r_P - (r_P . n) n). The offset
         // is 0 on quads/hexes and O(h) on split triangles/tets, where the flux of u_P alone
@@ -162,6 +174,7 @@ void predict_face_fluxes(const mesh::Mesh& mesh, const FvGeometry& g, Real rho,
               (sys.alpha * sys.a_tilde[P] - sys.time.beta0 * sys.time_coeff[P]) / sys.a_tilde[P];
           out.flux[f] += rho * kappa * du.dot(s);
         }
+        if (split) out.flux_without_pressure[f] = out.flux[f] - pressure_terms;
         break;
       }
     }

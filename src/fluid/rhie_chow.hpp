@@ -80,6 +80,11 @@ struct FaceFluxPrediction {
   std::vector<Real> flux;     // F*_f [kg/s]
   std::vector<Real> p_coeff;  // rho D_f |S|^2/(d.S): the p' operator coefficient per face
   std::vector<Real> d_face;   // D_f (T_f part of the non-orthogonal correction)
+  // F^H_f: F*_f without its pressure terms (the part -(V/a~) G of u*_f and the bracket), the
+  // face flux of HbyA that the balanced rebuild of the cell velocities subtracts
+  // (FluidSolver, cell_velocity_from_fluxes). Filled only when want_flux_without_pressure is set.
+  bool want_flux_without_pressure = false;
+  std::vector<Real> flux_without_pressure;
 };
 
 // Jumps of the cell porous sink (not the porous-jump face zone): u*_f and the stored levels'

@@ -1,6 +1,6 @@
 frazil_add_test(NAME test_fluid_operators LABEL unit
   SOURCES test_gradient.cpp test_solver_basics.cpp test_sink_consistent_gradient.cpp
-          test_tet_face_mean.cpp test_flux_velocity_reconstruction.cpp
+          test_tet_face_mean.cpp test_flux_velocity_reconstruction.cpp test_balanced_form_weight.cpp
   LIBS frazil_fluid)
 frazil_add_test(NAME test_fluid_pump_curve_inlet LABEL unit SOURCES test_pump_curve_inlet.cpp LIBS frazil_fluid)
 frazil_add_test(NAME test_fluid_mls_reconstruction LABEL unit

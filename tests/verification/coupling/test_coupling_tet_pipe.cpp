@@ -13,10 +13,10 @@
 //
 // Converges (enabled): every coupled step converges below the outer tolerance within the cap,
 // and its outer iterations sum to at most 10 % more than the fluid-only run's.
-// MatchesTheFluidSolver (DISABLED: fails, an open problem of the full-flux rebuild on
-// tetrahedra, docs/validation/coupling.md §7.4): the two velocity fields and pressure drops differ
-// by less than the fluid-only run's own distance from Hagen–Poiseuille. Run it with
-//   build/<dir>/tests/verification/coupling/test_coupling_tet_pipe --gtest_also_run_disabled_tests
+// MatchesTheFluidSolver: the two velocity fields differ by less than the fluid-only run's own
+// distance from Hagen–Poiseuille, and the pressure drops by less than 1 %. Without particles the
+// cells are rebuilt in the balanced form (fluid/balanced_form_weight.hpp); the full-flux
+// rebuild gave 3.17 Pa against 0.441 Pa (docs/validation/coupling.md §7.4).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -120,18 +120,23 @@ PipeRuns run_both() {
   return out;
 }
 
+// Both tests read one pair of runs.
+const PipeRuns& runs() {
+  static const PipeRuns r = run_both();
+  return r;
+}
+
 TEST(CoupledTetPipe, WithoutParticlesConvergesLikeTheFluidSolver) {
-  const PipeRuns r = run_both();
+  const PipeRuns& r = runs();
   EXPECT_TRUE(r.all_converged);
   EXPECT_LT(r.worst_coupled, r.cap);
   EXPECT_LE(r.outer_coupled, 1.1 * r.outer_alone);
 }
 
-TEST(CoupledTetPipe, DISABLED_WithoutParticlesMatchesTheFluidSolver) {
-  const PipeRuns r = run_both();
-  const Real dp_exact = exact_pressure(Vec3::Zero());
+TEST(CoupledTetPipe, WithoutParticlesMatchesTheFluidSolver) {
+  const PipeRuns& r = runs();
   EXPECT_LT(r.diff, r.err_alone);
-  EXPECT_LT(std::abs(r.dp_coupled - r.dp_alone), std::abs(r.dp_alone - dp_exact));
+  EXPECT_LT(std::abs(r.dp_coupled - r.dp_alone), 0.01 * r.dp_alone);
 }
 
 }  // namespace
