@@ -23,6 +23,7 @@ add_library(frazil_coupling
   deposit_monitor.cpp
   zone_face_locator.cpp
   zone_deposit.cpp
+  zone_passage.cpp
   stall_monitor.cpp
   filter_monitors.cpp
   column_sums.cpp
