@@ -90,8 +90,15 @@ PorousJumpZone Valve::porous_jump_zone() const {
   return {valve_.name, valve_.faces, jump_params()};
 }
 
+void Valve::sense_between_patches(std::string upstream, std::string downstream) {
+  sensing_ = OrientedZone{fmt::format("patches {} - {}", upstream, downstream), {}, {}};
+  upstream_patch_ = std::move(upstream);
+  downstream_patch_ = std::move(downstream);
+}
+
 bool Valve::update(FluidSolver& fluid) {
-  dp_ = upstream_pressure_difference(fluid, sensing_);
+  dp_ = upstream_patch_.empty() ? upstream_pressure_difference(fluid, sensing_)
+                                : fluid.pressure_drop(upstream_patch_, downstream_patch_);
   q_ = upstream_flow_rate(fluid, valve_);
   const bool was_open = open_;
   if (!open_ && dp_ >= params_.cracking_pressure) open_ = true;

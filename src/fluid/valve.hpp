@@ -98,13 +98,20 @@ class Valve {
         Real viscosity);
 
   const std::string& name() const { return valve_.name; }
+  const OrientedZone& zone() const { return valve_; }  // its faces and their upstream sides
   const ValveParams& params() const { return params_; }
   const ValveJumpLaws& laws() const { return laws_; }
   // The porous jump zone to give the solver (FluidSolver::set_porous_jumps), in the current state.
   PorousJumpZone porous_jump_zone() const;
   const PorousJumpParams& jump_params() const { return open_ ? laws_.open : laws_.shut; }
-  // The zone whose pressure difference drives the valve (the valve's own when none was given).
+  // The zone whose pressure difference drives the valve (the valve's own when none was given),
+  // or "patches A - B" (sense_between_patches).
   const std::string& sensing_zone() const { return sensing_.name; }
+  // Drives the valve by the difference of the area-weighted mean pressures of two patches
+  // (FluidSolver::pressure_drop) instead of a zone's: the pressures of the housing upstream and
+  // downstream of the filter, as a by-pass valve's spring chamber sees them, where a deposit's
+  // pressure drop lies in the cells before the filter's faces rather than across them.
+  void sense_between_patches(std::string upstream, std::string downstream);
 
   // After a step: measures dp and the flow rate, switches the state when dp says so and gives
   // the solver the new law. True when the state changed (events().back() says how and when).
@@ -127,6 +134,7 @@ class Valve {
 
  private:
   OrientedZone valve_, sensing_;
+  std::string upstream_patch_, downstream_patch_;  // sense_between_patches; empty: a zone
   ValveParams params_;
   ValveJumpLaws laws_;
   bool open_ = false;

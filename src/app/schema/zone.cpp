@@ -84,6 +84,12 @@ void declare_zone(config::Schema& schema) {
       .doc(
           "The zone (e.g. the porous_medium filter) whose pressure difference drives the valve "
           "(default: the valve's own).");
+  valve.string_array("pressure_patches")
+      .optional()
+      .doc(
+          "Two patches [upstream, downstream] whose mean pressures' difference drives the valve "
+          "instead of a zone's (the housing before and after a filter whose deposit's pressure "
+          "drop lies upstream of its faces); not with pressure_zone.");
 }
 
 }  // namespace frazil::app::schema

@@ -120,9 +120,29 @@ std::unique_ptr<fluid::Valve> read_valve(const config::ResolvedTable& t, const m
                                    name, fmt::join(jump_zones, ", ")));
     sensing = oriented(name, "pressure_zone");
   }
+  std::vector<std::string> sensing_patches;
+  if (t.has("pressure_patches")) {
+    sensing_patches = t.get_string_array("pressure_patches");
+    if (t.has("pressure_zone"))
+      throw t.error_at("pressure_patches", "give pressure_zone or pressure_patches, not both");
+    if (sensing_patches.size() != 2)
+      throw t.error_at("pressure_patches",
+                       fmt::format("has {} names: it needs two, [upstream, downstream]",
+                                   sensing_patches.size()));
+    for (const std::string& name : sensing_patches)
+      if (mesh.find_patch(name) == nullptr) {
+        std::vector<std::string> names;
+        for (const mesh::Patch& p : mesh.patches()) names.push_back(p.name);
+        throw t.error_at("pressure_patches", fmt::format("the mesh has no patch '{}' (patches: {})",
+                                                         name, fmt::join(names, ", ")));
+      }
+  }
   try {
-    return std::make_unique<fluid::Valve>(oriented(t.name(), {}), std::move(sensing), v,
-                                          params.density, params.viscosity);
+    auto valve = std::make_unique<fluid::Valve>(oriented(t.name(), {}), std::move(sensing), v,
+                                                params.density, params.viscosity);
+    if (!sensing_patches.empty())
+      valve->sense_between_patches(sensing_patches[0], sensing_patches[1]);
+    return valve;
   } catch (const config::CaseError&) {
     throw;
   } catch (const InputError& e) {
@@ -130,7 +150,9 @@ std::unique_ptr<fluid::Valve> read_valve(const config::ResolvedTable& t, const m
   }
 }
 
-// The porous_medium and valve zones (porous jump zones of the solver); several of each.
+// The porous_medium and valve zones (porous jump zones of the solver); several of each. The
+// coupled solver's filter zones (read by its set-up) count among the zones that separate the
+// valves' upstream and downstream sides: a by-pass valve beside a screen is in parallel with it.
 JumpZones read_zones(const config::ResolvedConfig& cfg, const mesh::Mesh& mesh,
                      const fluid::FluidParams& params, bool steady) {
   JumpZones zones;
@@ -138,6 +160,14 @@ JumpZones read_zones(const config::ResolvedConfig& cfg, const mesh::Mesh& mesh,
   std::vector<Index> jump_faces;
   std::vector<std::string> jump_zones;
   for (const config::ResolvedTable& t : cfg.tables("zone")) {
+    if (t.type() == "filter") {
+      for (const mesh::FaceZone& z : mesh.face_zones()) {
+        if (z.name != t.name()) continue;
+        jump_faces.insert(jump_faces.end(), z.faces.begin(), z.faces.end());
+        jump_zones.push_back(t.name());
+      }
+      continue;
+    }
     if (t.type() != "porous_medium" && t.type() != "valve") continue;
     t.mark_used();
     const mesh::FaceZone& found = find_zone(t, mesh, t.name());

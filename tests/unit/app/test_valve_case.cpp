@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <fmt/format.h>
@@ -84,6 +85,53 @@ TEST_F(ValveCase, OpensOnceWhenTheFilterDropReachesTheCrackingPressure) {
       << log;
   EXPECT_NE(log.find("valve valve: open at the end, 1 openings, 0 re-seatings"), std::string::npos)
       << log;
+}
+
+// pressure_patches: the valve senses the difference of the inlet's and the outlet's mean
+// pressures, the same number a pressure_difference monitor on those patches records, row for row,
+// and opens in the step whose end first has it >= cracking_pressure.
+TEST_F(ValveCase, SensesBetweenTwoPatchesWhenAskedTo) {
+  std::string text = slurp(kCase);
+  const std::string zone_key = "pressure_zone = \"filter\"";
+  const std::size_t at = text.find(zone_key);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, zone_key.size(), "pressure_patches = [\"inlet\", \"outlet\"]");
+  text += "\n[monitor.dp]\ntype = \"pressure_difference\"\npatches = [\"inlet\", \"outlet\"]\n";
+  fs::copy_file(kCase.parent_path() / "bypass.geo", dir_ / "bypass.geo");
+  std::ofstream(dir_ / "case.toml") << text;
+  const fs::path out = dir_ / "run";
+  const auto r = run_in_process(
+      {"run", (dir_ / "case.toml").string(), "--set", "time.steps=60", "--out", out.string()},
+      default_runners());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const render::CsvTable valve = render::CsvTable::read(out / "monitors/bypass.csv");
+  const render::CsvTable dp = render::CsvTable::read(out / "monitors/dp.csv");
+  ASSERT_EQ(valve.n_rows(), dp.n_rows());
+  const auto& sensed = valve.column("pressure_difference");
+  const auto& measured = dp.column("dp");
+  const auto& open = valve.column("open");
+  std::size_t first_open = valve.n_rows();
+  for (std::size_t k = 0; k < valve.n_rows(); ++k) {
+    EXPECT_DOUBLE_EQ(sensed[k], measured[k]) << "row " << k;
+    if (first_open == valve.n_rows() && measured[k] >= 100.0) first_open = k;
+    EXPECT_EQ(open[k], k >= first_open ? 1.0 : 0.0) << "row " << k;
+  }
+  EXPECT_LT(first_open, valve.n_rows());
+  const std::string log = slurp(out / "log.txt");
+  EXPECT_NE(log.find("across patches inlet - outlet"), std::string::npos) << log;
+}
+
+TEST_F(ValveCase, PressureZoneAndPressurePatchesAreNotBoth) {
+  std::string text = slurp(kCase);
+  text.replace(text.find("pressure_zone"), 0, "pressure_patches = [\"inlet\", \"outlet\"]\n");
+  fs::copy_file(kCase.parent_path() / "bypass.geo", dir_ / "bypass.geo");
+  std::ofstream(dir_ / "case.toml") << text;
+  const auto r = run_in_process({"check", (dir_ / "case.toml").string()}, default_runners());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(
+      r.err.find("zone.valve.pressure_patches: give pressure_zone or pressure_patches, not both"),
+      std::string::npos)
+      << r.err;
 }
 
 TEST_F(ValveCase, RestartBeforeOrAfterTheOpeningIsBitIdentical) {
