@@ -38,6 +38,7 @@ add_library(frazil_app_lib
   monitors/valve_monitor.cpp
   monitors/monitor_factory.cpp
   monitors/deposit_monitor.cpp
+  monitors/passage_monitor.cpp
   cli.cpp
   interrupt.cpp
   commands/common.cpp

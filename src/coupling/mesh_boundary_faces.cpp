@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "core/error.hpp"
 #include "coupling/closest_point.hpp"
 
@@ -207,6 +209,16 @@ void MeshBoundaryFaces::find_contacts(std::span<const Vec3> x, std::span<const R
       bc.interaction = interaction_[h.k];
       out.push_back(bc);
     }
+  }
+}
+
+void MeshBoundaryFaces::set_cut_diameter(std::span<const Index> mesh_faces, Real cut) {
+  for (const Index f : mesh_faces) {
+    const auto it = std::find(face_.begin(), face_.end(), f);
+    const auto k = static_cast<std::size_t>(it - face_.begin());
+    if (it == face_.end() || interaction_[k] != PlaneInteraction::sieve)
+      throw InputError(fmt::format("boundary faces: face {} is not a sieve face", f));
+    cut_[k] = cut;
   }
 }
 

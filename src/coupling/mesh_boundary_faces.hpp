@@ -68,6 +68,11 @@ class MeshBoundaryFaces final : public particles::BoundaryFaces {
   Index mark_escaped(std::span<const Vec3> x, std::span<const Real> radius,
                      std::span<particles::ParticleState> state) const override;
 
+  // A sieve's cut diameter changed during the run (a by-pass valve's faces: 0 while shut, they
+  // stop every particle; infinite while open, they stop none). mesh_faces: faces of sieve sets;
+  // InputError for a face that is not one.
+  void set_cut_diameter(std::span<const Index> mesh_faces, Real cut);
+
   Index n_faces() const { return static_cast<Index>(face_.size()); }
   std::span<const Index> faces() const { return face_; }  // mesh face ids, in set order
   // Closest point of x on the k-th face (k < n_faces()).

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <numeric>
 #include <set>
 #include <utility>
@@ -134,6 +135,20 @@ ParticleBoundaries build_particle_boundaries(const mesh::Mesh& mesh,
   }
   if (!sets.empty()) out.faces = std::make_unique<MeshBoundaryFaces>(mesh, sets);
   return out;
+}
+
+void set_sieve_cut_diameter(ParticleBoundaries& b, std::vector<particles::Plane>& planes,
+                            const std::string& rule, Real cut) {
+  const auto part = std::find_if(b.parts.begin(), b.parts.end(),
+                                 [&](const ParticleBoundaryPart& p) { return p.name == rule; });
+  if (part == b.parts.end()) throw InputError(fmt::format("particles: no rule named '{}'", rule));
+  for (const Index k : part->planes) {
+    particles::Plane& plane = planes.at(static_cast<std::size_t>(k));
+    if (plane.interaction != particles::PlaneInteraction::sieve)
+      throw InputError(fmt::format("particles: '{}' is not a sieve", rule));
+    plane.cut_diameter = cut;
+  }
+  if (!part->faces.empty()) b.faces->set_cut_diameter(part->faces, cut);
 }
 
 }  // namespace frazil::coupling

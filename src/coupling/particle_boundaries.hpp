@@ -45,6 +45,12 @@ struct ParticleBoundaries {
   std::vector<ParticleBoundaryPart> parts;   // per rule, in rule order
 };
 
+// A sieve rule's cut diameter changed during the run, on its planes (in `planes`, the particle
+// system's copy of b.planes) and faces: a by-pass valve's zone stops every particle while shut
+// (cut 0) and none while open (cut infinite). InputError for a name that is no sieve rule.
+void set_sieve_cut_diameter(ParticleBoundaries& b, std::vector<particles::Plane>& planes,
+                            const std::string& rule, Real cut);
+
 // collapse_planes = false keeps every rule as faces.
 ParticleBoundaries build_particle_boundaries(const mesh::Mesh& mesh,
                                              std::span<const ParticleRule> rules,

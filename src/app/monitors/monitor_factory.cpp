@@ -15,7 +15,8 @@ std::vector<std::unique_ptr<Monitor>> build_monitors(
   std::vector<config::Diagnostic> problems;
   const expr::Constants constants = case_constants(config);
   for (const config::ResolvedTable& t : config.tables("monitor")) {
-    if (t.type() == "deposit") continue;  // the coupled set-up's (it needs the particles)
+    // The coupled set-up builds these: they need the particles.
+    if (t.type() == "deposit" || t.type() == "passage") continue;
     t.mark_used();
     try {
       const std::string& type = t.type();

@@ -5,7 +5,8 @@
 //                  residuals, the particle counts (injected = in_domain + escaped, checked every
 //                  step), the contact solver and the solid fraction
 //   monitors/      one CSV per [monitor.<name>]: the fluid's monitors (pressure differences and
-//                  flow rates of named patches, ...) and the deposits of the filter zones
+//                  flow rates of named patches, valves, ...), the deposits of the filter zones
+//                  and the particles crossing filter or valve zones (passage)
 //   fields.pvd particles.pvd contacts.pvd   VTK every output.every_steps steps, at the figure
 //                  times and at the end
 //   figures/       2D: solid fraction, velocity and particles at the figure times; every
@@ -17,6 +18,7 @@
 // The built-in filter channel without [boundary] tables runs as runners/filter.cpp has it.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include <fmt/format.h>
@@ -24,6 +26,7 @@
 
 #include "app/interrupt.hpp"
 #include "app/monitors/deposit_monitor.hpp"
+#include "app/monitors/passage_monitor.hpp"
 #include "app/runner_registry.hpp"
 #include "app/runners/checkpoint_schedule.hpp"
 #include "app/runners/coupled_any_mesh_checkpoint.hpp"
@@ -39,6 +42,8 @@
 #include "coupling/particle_boundaries.hpp"
 #include "coupling/stall_monitor.hpp"
 #include "coupling/zone_deposit.hpp"
+#include "coupling/zone_passage.hpp"
+#include "fluid/zone_upstream_side.hpp"
 #include "io/checkpoint_folder.hpp"
 #include "particles/particle_system.hpp"
 #include "render/run_figures.hpp"
@@ -86,7 +91,38 @@ struct CoupledRun {
   std::unique_ptr<particles::ParticleSystem> particles;
   coupling::ParticleBoundaries boundaries;
   std::unique_ptr<coupling::CoupledSystem> coupled;
+  std::vector<PassageMonitor*> passages;  // among the fluid set-up's monitors
 };
+
+// The faces of a passage monitor's zone with their upstream sides: a valve's own; a filter's
+// from the first injector's patch across the filter and valve zones, which together separate
+// the domain (a filter in parallel with a by-pass does not on its own).
+coupling::ZonePassage make_passage(const CoupledSetup& s, const std::string& zone) {
+  const mesh::Mesh& mesh = *s.fluid.mesh;
+  const Real ice = s.injectors.front().ice_density;
+  for (const auto& valve : s.fluid.valves)
+    if (valve->name() == zone)
+      return coupling::ZonePassage(mesh, valve->zone().faces, valve->zone().upstream_sign, ice);
+  std::vector<Index> separating, faces;
+  for (const mesh::FaceZone& z : mesh.face_zones()) {
+    const bool filter = std::any_of(s.filters.begin(), s.filters.end(),
+                                    [&](const FilterZoneSetup& f) { return f.name == z.name; });
+    const bool valve = std::any_of(s.fluid.valves.begin(), s.fluid.valves.end(),
+                                   [&](const auto& v) { return v->name() == z.name; });
+    if (filter || valve) separating.insert(separating.end(), z.faces.begin(), z.faces.end());
+    if (z.name == zone) faces = z.faces;
+  }
+  std::sort(separating.begin(), separating.end());
+  const mesh::Patch& inlet = *mesh.find_patch(s.injectors.front().patch);
+  std::vector<int> sign = fluid::upstream_signs(mesh, separating, inlet, faces);
+  return coupling::ZonePassage(mesh, std::move(faces), std::move(sign), ice);
+}
+
+// A valve's zone holds the particles back while it is shut and lets them through while open.
+void gate_particles(CoupledRun& r, const fluid::Valve& valve) {
+  const Real cut = valve.is_open() ? std::numeric_limits<Real>::infinity() : 0.0;
+  coupling::set_sieve_cut_diameter(r.boundaries, r.particles->planes(), valve.name(), cut);
+}
 
 CoupledRun build_run(CoupledSetup& s, Real dt) {
   CoupledRun r;
@@ -112,6 +148,12 @@ CoupledRun build_run(CoupledSetup& s, Real dt) {
                                   s.upstream_point, params);
     auto monitor = std::make_unique<DepositMonitor>(d.name, d.every_steps, std::move(deposit),
                                                     *r.particles, *r.coupled, dt, mesh.dim());
+    s.fluid.monitors.push_back(std::move(monitor));
+  }
+  for (const PassageMonitorSetup& p : s.passages) {
+    auto monitor = std::make_unique<PassageMonitor>(
+        p.name, p.every_steps, p.zone, make_passage(s, p.zone), *r.particles, mesh.dim());
+    r.passages.push_back(monitor.get());
     s.fluid.monitors.push_back(std::move(monitor));
   }
   return r;
@@ -149,13 +191,16 @@ void run_coupled(RunContext& context, CoupledSetup& s, const std::string& identi
   for (const auto& pump : s.fluid.pumps) pumps.push_back(pump.get());
   std::vector<fluid::Valve*> valves;
   for (const auto& valve : s.fluid.valves) valves.push_back(valve.get());
-  const CoupledAnyMeshObjects objects{r.fluid.get(),     pumps,           valves,
-                                      r.particles.get(), r.coupled.get(), &stall};
+  std::vector<coupling::ZonePassage*> passages;
+  for (PassageMonitor* p : r.passages) passages.push_back(&p->passage());
+  const CoupledAnyMeshObjects objects{r.fluid.get(),   pumps,  valves,  r.particles.get(),
+                                      r.coupled.get(), &stall, passages};
 
   Resume resume;
   if (restart != nullptr) {
     resume.progress = restore_coupled_any_mesh_checkpoint(*restart, identity, objects);
     resume.step = static_cast<long>(resume.progress->step);
+    for (const fluid::Valve* valve : valves) gate_particles(r, *valve);
     drop_figures_after(context.results, run, r.fluid->time(), dt);
     spdlog::info("restart from {}: step {}, t = {} s", restart->source(), resume.step,
                  r.fluid->time());
@@ -202,11 +247,14 @@ void run_coupled(RunContext& context, CoupledSetup& s, const std::string& identi
         last_good = checkpoint_now(n - 1);
       }
       auto timer = context.timers.scope("coupled step");
+      for (PassageMonitor* p : r.passages) p->remember();
       step = r.coupled->step(dt);
+      for (PassageMonitor* p : r.passages) p->count();
     } catch (const RunError& e) {
       progress.finish();
       const fs::path file = io::write_checkpoint(context.results, n - 1, *last_good);
       restore_coupled_any_mesh_checkpoint(*last_good, identity, objects);
+      for (const fluid::Valve* valve : valves) gate_particles(r, *valve);
       snapshot(r.fluid->time(), false);
       throw RunError(fmt::format(
           "{}\nthe last good state, after step {} (t = {:.6g} s), is written: checkpoint {}{}",
@@ -217,6 +265,7 @@ void run_coupled(RunContext& context, CoupledSetup& s, const std::string& identi
     t = step.time;
     for (fluid::Valve* valve : objects.valves) {
       if (!valve->update(*r.fluid)) continue;
+      gate_particles(r, *valve);
       spdlog::info("valve {}: {} at t = {:.6g} s (step {}), dp = {:.6g} Pa across {}",
                    valve->name(), valve->is_open() ? "opened" : "re-seated", t, n,
                    valve->pressure_difference(), valve->sensing_zone());

@@ -23,6 +23,9 @@ std::string coupled_any_mesh_identity(const CoupledSetup& s) {
   std::vector<std::string> deposits;
   for (const DepositMonitorSetup& d : s.deposits) deposits.push_back(d.name + " on " + d.zone);
   text += fmt::format("deposit monitors = {}\n", fmt::join(deposits, ", "));
+  std::vector<std::string> passages;
+  for (const PassageMonitorSetup& p : s.passages) passages.push_back(p.name + " on " + p.zone);
+  text += fmt::format("passage monitors = {}\n", fmt::join(passages, ", "));
   return text;
 }
 
@@ -37,6 +40,11 @@ io::CheckpointFile make_coupled_any_mesh_checkpoint(const std::string& identity,
   add_particle_records(c, *o.particles);
   add_coupling_records(c, *o.coupled);
   add_stall_records(c, *o.stall);
+  for (std::size_t k = 0; k < o.passages.size(); ++k) {
+    const coupling::ZonePassageTotals& t = o.passages[k]->totals();
+    c.add(fmt::format("passage.{}.counts", k), std::vector<std::int64_t>{t.passed, t.returned});
+    c.add(fmt::format("passage.{}.mass", k), std::vector<double>{t.passed_mass, t.returned_mass});
+  }
   c.add("run.progress", std::vector<std::int64_t>{progress.step, progress.series_rows});
   c.add("run.monitor_recordings", progress.monitor_recordings);
   add_entries(c, "run.fields_times", "run.fields_files", progress.snapshots.fields);
@@ -58,6 +66,11 @@ CoupledAnyMeshProgress restore_coupled_any_mesh_checkpoint(const io::CheckpointF
   restore_particle_records(r, *o.particles);
   restore_coupling_records(r, static_cast<std::size_t>(o.fluid->velocity().size()), *o.coupled);
   restore_stall_records(r, *o.stall);
+  for (std::size_t k = 0; k < o.passages.size(); ++k) {
+    const std::vector<std::int64_t> n = r.ints(fmt::format("passage.{}.counts", k), 2);
+    const std::vector<double> m = r.reals(fmt::format("passage.{}.mass", k), 2);
+    o.passages[k]->restore({n[0], n[1], m[0], m[1]});
+  }
 
   CoupledAnyMeshProgress progress;
   const std::vector<std::int64_t> run = r.ints("run.progress", 2);

@@ -16,6 +16,7 @@
 #include "app/setup/coupled_setup.hpp"
 #include "coupling/coupled_step.hpp"
 #include "coupling/stall_monitor.hpp"
+#include "coupling/zone_passage.hpp"
 #include "io/checkpoint_file.hpp"
 #include "particles/particle_system.hpp"
 
@@ -37,6 +38,7 @@ struct CoupledAnyMeshObjects {
   particles::ParticleSystem* particles = nullptr;
   coupling::CoupledSystem* coupled = nullptr;
   coupling::StallMonitor* stall = nullptr;
+  std::vector<coupling::ZonePassage*> passages;  // of the passage monitors, in set-up order
 };
 
 // "key = value" lines naming the case (from the set-up, before the run adds its deposit

@@ -123,6 +123,14 @@ void declare_monitor(config::Schema& schema) {
       "covered_fraction, solid_fraction, fuel_fraction (between and inside the particles), "
       "pressure_difference (Pa, upstream minus downstream cells), zone_force (N).");
   deposit.string("zone").non_empty().required().doc("The filter zone ([zone.<name>] type filter).");
+
+  auto passage = family.type(
+      "passage",
+      "Coupled cases: the particles that cross a filter or valve zone (the ice a by-pass valve "
+      "lets through, what passes a sieve), counted from each particle's move over a step; "
+      "columns time, passed and returned (crossings downstream and back upstream since the "
+      "start), passed_mass and returned_mass (their ice, kg; per unit depth in 2D).");
+  passage.string("zone").non_empty().required().doc("A [zone.<name>] of type filter or valve.");
 }
 
 }  // namespace frazil::app::schema

@@ -221,6 +221,41 @@ void read_deposit_monitors(const config::ResolvedConfig& cfg, CoupledSetup& s) {
   if (!problems.empty()) throw config::CaseError(std::move(problems));
 }
 
+// The by-pass valves stop the particles while shut: a sieve of cut 0 (runners/coupled.cpp opens
+// it with the valve).
+void add_valve_rules(CoupledSetup& s) {
+  for (const auto& valve : s.fluid.valves) {
+    coupling::ParticleRule rule;
+    rule.name = valve->name();
+    rule.zone = true;
+    rule.interaction = PlaneInteraction::sieve;
+    rule.cut_diameter = 0;
+    s.particle_rules.push_back(rule);
+  }
+}
+
+void read_passage_monitors(const config::ResolvedConfig& cfg, CoupledSetup& s) {
+  std::vector<std::string> names;
+  for (const FilterZoneSetup& f : s.filters) names.push_back(f.name);
+  for (const auto& valve : s.fluid.valves) names.push_back(valve->name());
+  std::vector<config::Diagnostic> problems;
+  for (const config::ResolvedTable& t : cfg.tables("monitor")) {
+    if (t.type() != "passage") continue;
+    t.mark_used();
+    PassageMonitorSetup m{t.name(), t.get_string("zone"), t.get_int("every_steps")};
+    if (std::find(names.begin(), names.end(), m.zone) == names.end()) {
+      problems.push_back({t.where("zone"),
+                          fmt::format("{}: '{}' is not a filter or valve zone (they are: {})",
+                                      t.display_name("zone"), m.zone,
+                                      names.empty() ? std::string("none")
+                                                    : fmt::format("{}", fmt::join(names, ", ")))});
+      continue;
+    }
+    s.passages.push_back(std::move(m));
+  }
+  if (!problems.empty()) throw config::CaseError(std::move(problems));
+}
+
 }  // namespace
 
 bool is_coupled_case_on_any_mesh(const config::ResolvedConfig& config) {
@@ -241,6 +276,7 @@ CoupledSetup build_coupled_setup(const config::ResolvedConfig& cfg, const RunSet
   });
   collect_problems(problems, [&] { s.particle_rules = patch_rules(cfg, mesh); });
   collect_problems(problems, [&] { read_filters(cfg, s); });
+  add_valve_rules(s);
   const auto& tables = cfg.tables("injector");
   for (std::size_t k = 0; k < tables.size(); ++k) {
     collect_problems(problems, [&] {
@@ -262,6 +298,7 @@ CoupledSetup build_coupled_setup(const config::ResolvedConfig& cfg, const RunSet
                         "a coupled case needs at least one [injector.<name>] table (type = "
                         "\"patch\", patch = the patch the particles enter through)"});
   collect_problems(problems, [&] { read_deposit_monitors(cfg, s); });
+  collect_problems(problems, [&] { read_passage_monitors(cfg, s); });
   if (!problems.empty()) throw config::CaseError(std::move(problems));
 
   s.upstream_point = patch_centroid(mesh, *mesh.find_patch(s.injectors.front().patch));
@@ -291,6 +328,8 @@ std::string CoupledSetup::summary() const {
                         i.r_min, i.r_max);
   for (const DepositMonitorSetup& d : deposits)
     text += fmt::format("  deposit  monitor {} on {}\n", d.name, d.zone);
+  for (const PassageMonitorSetup& p : passages)
+    text += fmt::format("  passage  monitor {} on {}\n", p.name, p.zone);
   for (const std::string& w : warnings) text += fmt::format("  warning  {}\n", w);
   return text;
 }

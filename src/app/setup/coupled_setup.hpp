@@ -35,15 +35,24 @@ struct DepositMonitorSetup {
   std::int64_t every_steps = 1;
 };
 
+struct PassageMonitorSetup {
+  std::string name;  // monitors/<name>.csv
+  std::string zone;  // a filter or valve zone
+  std::int64_t every_steps = 1;
+};
+
 struct CoupledSetup {
   FluidSetup fluid;  // fluid.params carry the coupling mode's choices
-  std::vector<coupling::ParticleRule> particle_rules;  // one per patch, then one per filter
+  // One per patch, then one per filter, then one per valve (a sieve: cut 0 while shut, infinite
+  // while open; runners/coupled.cpp switches it with the valve).
+  std::vector<coupling::ParticleRule> particle_rules;
   std::vector<FilterZoneSetup> filters;
   std::vector<coupling::InjectionParams> injectors;
   particles::ParticleSystemConfig particles;
   coupling::CouplingParams coupling;
   coupling::StallLimits stall;
   std::vector<DepositMonitorSetup> deposits;
+  std::vector<PassageMonitorSetup> passages;
   // A point on the particles' side of the filters: the centroid of the first injector's patch.
   Vec3 upstream_point = Vec3::Zero();
   std::vector<std::string> warnings;  // for the summary (frazil check, the log)

@@ -241,6 +241,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"SieveWithoutCutDiameter", "type = \"filter\"",
                 "type = \"filter\"\nparticles = \"sieve\"",
                 "zone.filter.particles: a sieve needs cut_diameter"},
+        BadCase{"PassageOnAZoneThatIsNoFilterOrValve", "[monitor.cake]",
+                "[monitor.through]\ntype = \"passage\"\nzone = \"walls\"\n\n[monitor.cake]",
+                "monitor.through.zone: 'walls' is not a filter or valve zone (they are: filter)"},
         BadCase{"NoInjector",
                 "[injector.ice]\ntype = \"patch\"\npatch = \"inlet\"\n"
                 "concentration_ppm = 50000.0\n",

@@ -8,6 +8,8 @@
 // ParticleSystem step; particles falling on a meshed floor settle without overlap.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -217,6 +219,30 @@ TEST(MeshBoundaryFaces, SieveAndZoneFacesFromBothSides) {
       InputError);
   EXPECT_THROW(MeshBoundaryFaces(ch, std::vector<BoundaryFaceSet>{{zone.faces}, {zone.faces}}),
                InputError);
+}
+
+TEST(MeshBoundaryFaces, AValveSieveShutsAndOpensByItsCutDiameter) {
+  const mesh::Mesh ch = mesh::make_channel_2d({0.1, 0.025, 20, 5, 1.0, false, 0.05});
+  const mesh::FaceZone& zone = ch.face_zones().at(0);
+  const Real xf = 0.05, g = 1e-5, delta = 5e-5, r = 100e-6;
+  MeshBoundaryFaces valve(ch,
+                          std::vector<BoundaryFaceSet>{{zone.faces, PlaneInteraction::sieve, 0.0}});
+  const std::vector<Vec3> x = {Vec3(xf - r - g, 0.0123, 0)};
+  const std::vector<Real> rad = {r};
+  std::vector<BoundaryContact> rows;
+  valve.find_contacts(x, rad, delta, rows);
+  EXPECT_EQ(rows.size(), 1u);  // shut: a cut of 0 stops every particle
+  valve.set_cut_diameter(zone.faces, std::numeric_limits<Real>::infinity());
+  rows.clear();
+  valve.find_contacts(x, rad, delta, rows);
+  EXPECT_TRUE(rows.empty());  // open: none
+  valve.set_cut_diameter(zone.faces, 0.0);
+  valve.find_contacts(x, rad, delta, rows);
+  EXPECT_EQ(rows.size(), 1u);
+  MeshBoundaryFaces walls(
+      ch, std::vector<BoundaryFaceSet>{{{ch.n_internal_faces()}, PlaneInteraction::block}});
+  EXPECT_THROW(walls.set_cut_diameter(std::vector<Index>{ch.n_internal_faces()}, 0.0), InputError);
+  EXPECT_THROW(valve.set_cut_diameter(std::vector<Index>{0}, 0.0), InputError);
 }
 
 TEST(MeshBoundaryFaces, PipeWallRowIsTheFacetUnderTheParticle) {

@@ -6,6 +6,8 @@
 // plane cuts a cell stay faces; every mistake in the rules is an InputError naming it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -121,6 +123,42 @@ TEST(ParticleBoundaries, WithoutCollapseEverythingIsFaces) {
   EXPECT_EQ(build_particle_boundaries(m, rules).parts[4].faces.size(), 5u);
   rules[4].particles_side = Vec3(0.05, 0.3, 0);
   EXPECT_EQ(build_particle_boundaries(m, rules).parts[4].faces.size(), 5u);
+}
+
+// A by-pass valve's zone: a sieve whose cut the run switches, 0 while shut (every particle
+// stops), infinite while open (none), whether the zone became a plane or stayed faces.
+TEST(ParticleBoundaries, AValveZoneShutsAndOpensByItsCut) {
+  const mesh::Mesh m = mesh::make_channel_2d({0.1, 0.025, 20, 5, 1.0, false, 0.05});
+  const Real r = 1e-4, g = 1e-5, delta = 5e-5;
+  const std::vector<Vec3> x = {Vec3(0.05 - r - g, 0.012, 0)};  // against the zone, upstream
+  const std::vector<Real> rad = {r};
+  const Real open = std::numeric_limits<Real>::infinity();
+  auto rules = channel_rules(0.025);
+  rules[4].interaction = PlaneInteraction::sieve;
+  for (const bool collapse : {true, false}) {
+    ParticleBoundaries b = build_particle_boundaries(m, rules, collapse);
+    std::vector<Plane> planes = b.planes;
+    auto blocked = [&] {  // rows of the zone for the particle: a plane or its faces
+      for (const Index k : b.parts[4].planes)
+        if (particles::plane_blocks(planes[k], 2 * r) &&
+            particles::plane_distance(planes[k], x[0]) - r < delta)
+          return true;
+      if (!b.faces) return false;
+      std::vector<particles::BoundaryContact> rows;
+      b.faces->find_contacts(x, rad, delta, rows);
+      return std::any_of(rows.begin(), rows.end(), [](const particles::BoundaryContact& c) {
+        return c.interaction == PlaneInteraction::sieve;
+      });
+    };
+    EXPECT_EQ(b.parts[4].planes.empty(), !collapse);
+    EXPECT_TRUE(blocked()) << "shut, collapse " << collapse;
+    set_sieve_cut_diameter(b, planes, "filter", open);
+    EXPECT_FALSE(blocked()) << "open, collapse " << collapse;
+    set_sieve_cut_diameter(b, planes, "filter", 0.0);
+    EXPECT_TRUE(blocked()) << "shut again, collapse " << collapse;
+    EXPECT_THROW(set_sieve_cut_diameter(b, planes, "top", 0.0), InputError);
+    EXPECT_THROW(set_sieve_cut_diameter(b, planes, "valve", 0.0), InputError);
+  }
 }
 
 TEST(ParticleBoundaries, BoxAndPipeCollapseTheirFlatEnds) {
