@@ -41,6 +41,13 @@ void validate(const PorousJumpParams& p, const char* prefix) {
     throw InputError(pre + "inertial_resistance = " + std::to_string(p.inertial_resistance) +
                      " is outside [0, inf) 1/m");
   }
+  if (!std::isfinite(p.preload) || p.preload < 0.0) {
+    throw InputError(pre + "preload = " + std::to_string(p.preload) + " is outside [0, inf) Pa");
+  }
+  if (p.preload > 0.0 && !finite_positive(p.preload_speed)) {
+    throw InputError(pre + "preload_speed = " + std::to_string(p.preload_speed) +
+                     " is outside (0, inf) m/s (needed with a preload)");
+  }
 }
 
 PorousJump::PorousJump(const mesh::Mesh& mesh, std::span<const Index> faces,
@@ -145,6 +152,28 @@ Real PorousJump::inertial_factor(std::size_t zone) const {
   return 0.5 * p.inertial_resistance * density_ * p.thickness;
 }
 
+Real PorousJump::preload_jump(std::size_t zone, Real u_n) const {
+  const PorousJumpParams& p = params_[zone];
+  if (p.preload == 0.0) return 0.0;
+  return p.preload * u_n / std::hypot(u_n, p.preload_speed);
+}
+
+Real PorousJump::preload_slope(std::size_t zone, Real u_n) const {
+  const PorousJumpParams& p = params_[zone];
+  if (p.preload == 0.0) return 0.0;
+  const Real h = std::hypot(u_n, p.preload_speed);
+  return p.preload * p.preload_speed * p.preload_speed / (h * h * h);
+}
+
+Real PorousJump::linearise(std::size_t zone, Real u0, Real& c0) const {
+  const Real b = inertial_factor(zone);
+  // R_t = dJ/du = mu t/K + 2 b |u0| + the preload's slope; c0 = J(u0) - R_t u0, which is
+  // -b |u0| u0 without a preload.
+  const Real rt = resistance(zone, u0) + b * std::abs(u0) + preload_slope(zone, u0);
+  c0 = params_[zone].preload == 0.0 ? -b * std::abs(u0) * u0 : jump(zone, u0) - rt * u0;
+  return rt;
+}
+
 void PorousJump::jumps(std::span<const Real> flux, std::vector<Real>& out) const {
   out.resize(faces_.size());
   for (std::size_t k = 0; k < faces_.size(); ++k) {
@@ -160,10 +189,11 @@ void PorousJump::linearised_jumps(std::span<const Real> flux0, std::span<const R
   for (std::size_t k = 0; k < faces_.size(); ++k) {
     const Index f = faces_[k];
     const auto z = static_cast<std::size_t>(zone_of_[k]);
-    const Real b = inertial_factor(z);
     const Real ra = density_ * mesh_->face_area(f);
     const Real u0 = flux0[f] / ra, u = flux[f] / ra;
-    out[k] = jump(z, u0) + (resistance(z, u0) + b * std::abs(u0)) * (u - u0);
+    Real c0 = 0.0;
+    const Real rt = linearise(z, u0, c0);
+    out[k] = jump(z, u0) + rt * (u - u0);
   }
 }
 
@@ -172,13 +202,17 @@ void PorousJump::apply_to_prediction(const FvGeometry& g, std::span<const Real> 
   for (std::size_t k = 0; k < faces_.size(); ++k) {
     const Index f = faces_[k];
     const auto z = static_cast<std::size_t>(zone_of_[k]);
-    const Real b = inertial_factor(z);
     const Real area = mesh_->face_area(f);
     const Real u0 = flux[f] / (density_ * area);  // previous iterate
-    // Newton: J(u) ~ J(u0) + R_t (u - u0), R_t = dJ/du = mu t/K + 2 b |u0|.
-    const Real rt = resistance(z, u0) + b * std::abs(u0);
+    // Newton: J(u) ~ J(u0) + R_t (u - u0) = c0 + R_t u (linearise).
+    Real c0 = 0.0;
+    const Real rt = linearise(z, u0, c0);
     const Real dc = pred.d_face[f] * g.coeff[f];
-    pred.flux[f] = (pred.flux[f] + density_ * dc * b * std::abs(u0) * u0) / (1.0 + dc * rt / area);
+    // Without a preload c0 = -b |u0| u0, written out as before the preload existed (its bits).
+    const Real b = inertial_factor(z);
+    const Real explicit_part =
+        params_[z].preload == 0.0 ? density_ * dc * b * std::abs(u0) * u0 : -density_ * dc * c0;
+    pred.flux[f] = (pred.flux[f] + explicit_part) / (1.0 + dc * rt / area);
     const Real a = pred.p_coeff[f];
     pred.p_coeff[f] = a / (1.0 + a * rt / (density_ * area));
   }

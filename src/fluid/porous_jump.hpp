@@ -87,6 +87,11 @@ struct PorousJumpParams {
   Real permeability = 0.0;         // K [m^2], finite > 0
   Real thickness = 0.0;            // t [m], finite > 0
   Real inertial_resistance = 0.0;  // C2 [1/m], finite >= 0 (0: Darcy only)
+  // A preload J_0 [Pa], finite >= 0, added as J_0 u_n / sqrt(u_n^2 + u_s^2): a relief valve's
+  // spring, which holds the open valve's pressure difference near J_0 whatever the flow
+  // (valve.hpp); u_s [m/s] > 0 when J_0 > 0 smooths the sign of u_n for the Newton linearisation.
+  Real preload = 0.0;
+  Real preload_speed = 0.0;
 };
 
 // Throws InputError naming `key_prefix` + the member and its allowed range.
@@ -125,7 +130,9 @@ class PorousJump {
 
   // R(u_n) = mu t/K + 1/2 C2 rho t |u_n| [Pa s/m] and J(u_n) = R(u_n) u_n [Pa] of a zone.
   Real resistance(std::size_t zone, Real u_n) const;
-  Real jump(std::size_t zone, Real u_n) const { return resistance(zone, u_n) * u_n; }
+  Real jump(std::size_t zone, Real u_n) const {
+    return resistance(zone, u_n) * u_n + preload_jump(zone, u_n);
+  }
   // Jumps J_f of the zone faces (in faces() order) for a face mass flux field.
   void jumps(std::span<const Real> flux, std::vector<Real>& out) const;
   // The Newton linearisation about `flux0` that apply_to_prediction uses, at `flux`:
@@ -158,6 +165,11 @@ class PorousJump {
   std::string label(std::size_t zone) const;
   // 1/2 C2 rho t of a zone [Pa s^2/m^2].
   Real inertial_factor(std::size_t zone) const;
+  // J_0 u / sqrt(u^2 + u_s^2) and its slope d/du [Pa s/m] (0 without a preload).
+  Real preload_jump(std::size_t zone, Real u_n) const;
+  Real preload_slope(std::size_t zone, Real u_n) const;
+  // Newton about u0: J(u) ~ J(u0) + R_t (u - u0) = c0 + R_t u; returns R_t, sets c0.
+  Real linearise(std::size_t zone, Real u0, Real& c0) const;
 
   const mesh::Mesh* mesh_;
   std::vector<Index> faces_;

@@ -47,6 +47,10 @@ ValveJumpLaws valve_jump_laws(const ValveParams& p, Real rho, Real mu) {
   laws.shut_resistance = dp_c / (kShutLeakFraction * laws.open_speed);
   const Real t = kNominalThickness;
   laws.open = {mu * t / laws.open_resistance, t, zeta / t};
+  if (p.characteristic == ValveCharacteristic::relief && p.reseat_pressure > 0.0) {
+    laws.open.preload = p.reseat_pressure;
+    laws.open.preload_speed = kPreloadSpeedFraction * u_c;
+  }
   laws.shut = {mu * t / laws.shut_resistance, t, 0.0};
   return laws;
 }

@@ -7,6 +7,7 @@
 //
 // The zone is a porous jump zone of FluidSolver (porous_jump.hpp) whose law follows the state:
 //   open:  J = R_o u_n + zeta rho |u_n| u_n / 2       (PorousJumpParams with C2 t = zeta)
+//          (+ dp_r u_n / sqrt(u_n^2 + u_s^2) with the relief characteristic, below)
 //   shut:  J = R_s u_n                                 (Darcy only)
 // with the valve's own speed scale u_c = sqrt(2 dp_c / (rho zeta)), the speed through the open
 // valve at the cracking pressure dp_c without the Darcy part:
@@ -54,10 +55,19 @@ class FluidSolver;
 inline constexpr Real kOpenDarcyFraction = 1e-3;  // R_o u_c / dp_c
 inline constexpr Real kShutLeakFraction = 1e-7;   // shut leak / open flow, both at dp_c
 
+// The open valve's law. orifice: J = R_o u + zeta rho |u| u / 2, a hole that opens. relief: the
+// same plus the spring's preload at the reseat pressure, J_0 = dp_r (PorousJumpParams::preload,
+// smoothed over kPreloadSpeedFraction u_c): a spring-loaded relief valve holds about dp_r across
+// itself while fuel flows, so an open valve whose orifice loss at the by-pass flow would be below
+// dp_r does not re-seat at the next step and open again (chatter, one switch per step).
+enum class ValveCharacteristic { orifice, relief };
+inline constexpr Real kPreloadSpeedFraction = 1e-2;  // u_s / u_c
+
 struct ValveParams {
   Real cracking_pressure = 0.0;  // dp_c [Pa], finite > 0
   Real reseat_pressure = 0.0;    // dp_r [Pa], finite, 0 <= dp_r <= dp_c
   Real loss_coefficient = 0.0;   // zeta [-], finite > 0
+  ValveCharacteristic characteristic = ValveCharacteristic::orifice;
 };
 
 // Throws InputError naming `key_prefix` + the member and its allowed range.

@@ -72,6 +72,13 @@ void declare_zone(config::Schema& schema) {
           "Pressure difference below which it re-seats, <= cracking_pressure (default: "
           "cracking_pressure).");
   valve.real("loss_coefficient", "-").positive().required().doc("Loss coefficient zeta when open.");
+  valve.enumeration("characteristic", {"orifice", "relief"})
+      .default_value("orifice")
+      .doc(
+          "The open valve's law: orifice, dp = zeta rho u^2 / 2 (a hole that opens); relief, the "
+          "same plus a spring preload at reseat_pressure, so that an open valve holds about "
+          "reseat_pressure while fuel flows and does not chatter when its orifice loss at the "
+          "by-pass flow is below it.");
   valve.string("upstream_patch")
       .non_empty()
       .required()

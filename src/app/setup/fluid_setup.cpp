@@ -87,6 +87,9 @@ std::unique_ptr<fluid::Valve> read_valve(const config::ResolvedTable& t, const m
   v.reseat_pressure =
       t.has("reseat_pressure") ? t.get_real("reseat_pressure") : v.cracking_pressure;
   v.loss_coefficient = t.get_real("loss_coefficient");
+  v.characteristic = t.get_string("characteristic") == "relief"
+                         ? fluid::ValveCharacteristic::relief
+                         : fluid::ValveCharacteristic::orifice;
   if (v.reseat_pressure > v.cracking_pressure)
     throw t.error_at("reseat_pressure",
                      fmt::format("{} Pa is above cracking_pressure = {} Pa (a valve re-seats at "

@@ -43,7 +43,7 @@ struct PlugResult {
   int iterations;
 };
 
-PlugResult plug_flow(bool triangles, double c2) {
+PlugResult plug_flow(bool triangles, double c2, double preload = 0.0, double preload_speed = 0.0) {
   const double L = 1.0, H = 0.2, U = 0.01, mu = 1e-3, rho = 1000.0;
   const double K = 1e-8, t = 1e-3;
   const mesh::Mesh m = mesh::make_channel_2d({L, H, 40, 8, 1.0, triangles, 0.5});
@@ -53,9 +53,10 @@ PlugResult plug_flow(bool triangles, double c2) {
   EXPECT_EQ(effective_non_orthogonal_correctors(prm, build_fv_geometry(m).max_non_orthogonality),
             triangles ? 1 : 0);
   FluidSolver s(m, prm, plug_flow_bcs(m, U));
-  s.set_porous_jump(m.find_zone("filter")->faces, {K, t, c2});
+  s.set_porous_jump(m.find_zone("filter")->faces, {K, t, c2, preload, preload_speed});
   const StepReport r = s.solve_steady();
-  const double J = mu * t / K * U + 0.5 * c2 * rho * t * U * U;
+  const double J =
+      mu * t / K * U + 0.5 * c2 * rho * t * U * U + preload * U / std::hypot(U, preload_speed);
   PlugResult out{};
   out.converged = r.converged;
   out.iterations = r.outer_iterations;
@@ -89,6 +90,17 @@ void expect_plug(const PlugResult& r, double J) {
 
 constexpr double kDarcyJump = 1e-3 * 1e-3 / 1e-8 * 0.01;  // mu t U / K = 1 Pa
 constexpr double kC2 = 2e4;  // 1/2 C2 rho t U^2 = 1 Pa: both parts equal
+
+// A relief valve's preload (PorousJumpParams::preload): J = J_0 U / sqrt(U^2 + u_s^2) + R U, here
+// J_0 = 3 Pa smoothed over u_s = U / 10 (its share 3 / sqrt(1.01) = 2.985 Pa) on the 1 Pa Darcy
+// jump.
+TEST(PorousJump, PlugFlowPreloadedJumpQuads) {
+  expect_plug(plug_flow(false, 0.0, 3.0, 1e-3), kDarcyJump + 3.0 / std::sqrt(1.01));
+}
+
+TEST(PorousJump, PlugFlowPreloadedJumpTriangles) {
+  expect_plug(plug_flow(true, 0.0, 3.0, 1e-3), kDarcyJump + 3.0 / std::sqrt(1.01));
+}
 
 TEST(PorousJump, PlugFlowDarcyJumpQuads) {
   expect_plug(plug_flow(false, 0.0), kDarcyJump);

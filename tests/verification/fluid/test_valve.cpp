@@ -42,6 +42,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <vector>
 
 #include "core/error.hpp"
@@ -250,11 +251,11 @@ TEST(Valve, InSeriesWithAScreenUnderAPressureRamp) {
   EXPECT_FALSE(valve.is_open());
 }
 
-TEST(Valve, ByPassOpensOnTheFilterPressureDropAndSplitsTheFlow) {
+// (b), for a valve of parameters vp; the open valve's steady law is J_v(u) = open_law(u).
+void bypass_opens_and_splits(const ValveParams& vp, const std::function<double(double)>& open_law) {
   const double rho = 1000.0, mu = 0.01;
   const double L = 0.2, H = 0.02, x_zone = 0.1;
   const double R_f = 1000.0, t_f = 1e-3;
-  const ValveParams vp{100.0, 30.0, 20.0};
   const double U1 = 0.1, T1 = 2.01, t_end = 3.0, dt = 0.01;
   auto inlet_speed = [&](double t) { return t < T1 ? U1 * t / T1 : U1; };
   const mesh::Mesh base = mesh::make_channel_2d({L, H, 80, 8, 1.0, false, std::nullopt});
@@ -273,7 +274,6 @@ TEST(Valve, ByPassOpensOnTheFilterPressureDropAndSplitsTheFlow) {
   const OrientedZone filter = oriented(m, "filter", all);
   Valve valve(oriented(m, "valve", all), filter, vp, rho, mu);
   EXPECT_EQ(valve.sensing_zone(), "filter");
-  const double b = 0.5 * vp.loss_coefficient * rho, R_o = valve.laws().open_resistance;
   BoundaryConditions bcs(m);
   bcs.set("inlet", PatchBc::velocity_inlet(
                        [&](const Vec3&, Real t) { return Vec3(inlet_speed(t), 0.0, 0.0); }));
@@ -303,7 +303,13 @@ TEST(Valve, ByPassOpensOnTheFilterPressureDropAndSplitsTheFlow) {
     }
   }
   const double U = U1;
-  const double u_v = positive_root(b, R_o + R_f, 2.0 * R_f * U);
+  // R_f (2U - u_v) = J_v(u_v): J_v rises with u_v, the left side falls, one root in (0, 2U).
+  double lo = 0.0, hi = 2.0 * U;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (R_f * (2.0 * U - mid) > open_law(mid) ? lo : hi) = mid;
+  }
+  const double u_v = 0.5 * (lo + hi);
   const double u_f = 2.0 * U - u_v;
   const double q_valve = valve.flow_rate(), q_filter = upstream_flow_rate(s, filter);
   const double q_in = U * H;
@@ -326,6 +332,36 @@ TEST(Valve, ByPassOpensOnTheFilterPressureDropAndSplitsTheFlow) {
   EXPECT_NEAR(q_valve, u_v * H / 2, 1e-4 * q_in);
   EXPECT_NEAR(q_filter, u_f * H / 2, 1e-4 * q_in);
   EXPECT_NEAR(q_valve + q_filter, q_in, 1e-6 * q_in);
+}
+
+TEST(Valve, ByPassOpensOnTheFilterPressureDropAndSplitsTheFlow) {
+  const ValveParams vp{100.0, 30.0, 20.0};
+  const ValveJumpLaws laws = valve_jump_laws(vp, 1000.0, 0.01);
+  const double b = 0.5 * vp.loss_coefficient * 1000.0, R_o = laws.open_resistance;
+  bypass_opens_and_splits(vp, [&](double u) { return R_o * u + b * u * u; });
+}
+
+// The relief characteristic: the open law adds the spring's preload at the reseat pressure,
+// dp_r u / sqrt(u^2 + u_s^2), u_s = 1e-2 u_c (valve.hpp); the split follows it. zeta = 14 puts
+// the split near even (the preload's 30 Pa and the orifice's 70 Pa at u_v = U against the
+// filter's 100 Pa), where the branches' dynamic pressures are equal and the steady split is the
+// equality of the jumps; an uneven split adds the difference of the branch dynamic pressures at
+// the division and a mixing loss at the merge (2 Pa for 0.09 against 0.11 m/s), which (b)'s
+// model leaves out. Without the preload the valve branch would carry 0.112 m/s of the 0.2.
+TEST(Valve, ARelievingByPassSplitsTheFlowWithItsPreload) {
+  ValveParams vp{100.0, 30.0, 14.0};
+  vp.characteristic = ValveCharacteristic::relief;
+  const double rho = 1000.0;
+  const ValveJumpLaws laws = valve_jump_laws(vp, rho, 0.01);
+  const double u_c = std::sqrt(2.0 * vp.cracking_pressure / (rho * vp.loss_coefficient));
+  EXPECT_EQ(laws.open.preload, vp.reseat_pressure);
+  EXPECT_DOUBLE_EQ(laws.open.preload_speed, 1e-2 * u_c);
+  EXPECT_EQ(laws.shut.preload, 0.0);
+  const double b = 0.5 * vp.loss_coefficient * rho, R_o = laws.open_resistance;
+  const double u_s = 1e-2 * u_c;
+  bypass_opens_and_splits(vp, [&](double u) {
+    return vp.reseat_pressure * u / std::hypot(u, u_s) + R_o * u + b * u * u;
+  });
 }
 
 }  // namespace
