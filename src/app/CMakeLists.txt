@@ -23,6 +23,7 @@ add_library(frazil_app_lib
   runners/filter.cpp
   runners/fluid.cpp
   runners/fluid_checkpoint.cpp
+  runners/last_good_state.cpp
   runners/snapshot_output.cpp
   runners/monitor_recorder.cpp
   setup/case_expressions.cpp

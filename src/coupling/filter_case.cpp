@@ -1,7 +1,8 @@
 // The run of the filter case (filter_case.hpp): the set-up, then per time step the coupled step
 // (coupled_step.hpp), the pump's operating point, the monitors and the row of series.csv
 // (filter_monitors.hpp), the stall check (stall_monitor.hpp), the snapshots and the caller's
-// after-step callback (checkpoints); a restart restores the objects before the first step.
+// after-step callback (checkpoints), between the caller's before-step callback and, when the
+// step fails, its failed-step one; a restart restores the objects before the first step.
 
 #include "coupling/filter_case.hpp"
 
@@ -163,7 +164,13 @@ FilterCaseResult run_filter_case(const FilterCaseParams& params,
   for (long n = resume.steps_done; n < params.steps; ++n) {
     FilterMonitors m;
     m.inlet_velocity = pump ? pump->speed() : params.inlet_velocity;
-    m.step = sys.step(params.dt);
+    if (cb.before_step) cb.before_step(objects, n, series ? series->rows_written() : 0);
+    try {
+      m.step = sys.step(params.dt);
+    } catch (const RunError& e) {
+      if (cb.on_failed_step) cb.on_failed_step(objects, e);
+      throw;
+    }
     if (pump) pump->update(fluid, params.dt);  // the operating point for the next step
     timers.time("monitors", [&] { monitor.measure(m, cb.on_warning); });
     if (series) timers.time("series", [&] { write_series_row(*series, m); });

@@ -11,8 +11,10 @@
 // and at the end) to callbacks.on_snapshot, which the app uses to write VTK (io) and figure
 // data (render): coupling sits below io and render, so it only gives plain arrays. For the same
 // reason checkpoints are the app's: callbacks.on_restart restores an earlier run's state into
-// the case's objects before the first step, and callbacks.after_step sees them after each step
-// (app/runners/coupled_checkpoint.hpp) and may stop the run there.
+// the case's objects before the first step, callbacks.after_step sees them after each step
+// (app/runners/coupled_checkpoint.hpp) and may stop the run there, callbacks.before_step sees
+// them before each step and callbacks.on_failed_step when a step throws RunError (the app keeps
+// the last good state and writes it).
 
 #include <filesystem>
 #include <functional>
@@ -21,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "coupling/coupled_step.hpp"
 #include "coupling/coupling_params.hpp"
 #include "coupling/deposit_monitor.hpp"
@@ -131,6 +134,14 @@ struct FilterCallbacks {
   // was due (an interrupted run).
   std::function<bool(const FilterCaseObjects&, long steps_done, std::size_t series_rows)>
       after_step;
+  // Before each step, with the steps done and the rows of series.csv (the state a failed step
+  // goes back to).
+  std::function<void(const FilterCaseObjects&, long steps_done, std::size_t series_rows)>
+      before_step;
+  // A step threw `error` (divergence, a failed solver, a particle non-finite or lost): called
+  // before the error leaves run_filter_case, with the objects as the failed step left them; it
+  // may throw an error of its own instead.
+  std::function<void(const FilterCaseObjects&, const RunError& error)> on_failed_step;
 };
 
 struct FilterCaseResult {

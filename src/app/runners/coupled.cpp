@@ -28,6 +28,7 @@
 #include "app/runners/checkpoint_schedule.hpp"
 #include "app/runners/coupled_any_mesh_checkpoint.hpp"
 #include "app/runners/fluid_checkpoint.hpp"
+#include "app/runners/last_good_state.hpp"
 #include "app/runners/monitor_recorder.hpp"
 #include "app/runners/snapshot_output.hpp"
 #include "app/setup/coupled_setup.hpp"
@@ -192,26 +193,28 @@ void run_coupled(RunContext& context, CoupledSetup& s, const std::string& identi
   Real t = r.fluid->time();
   fs::path checkpoint;
   // The state after the last step that went well: when a step fails (divergence, a stalled or
-  // failed solver), it is written as a checkpoint and as the last VTK entry.
-  std::optional<io::CheckpointFile> last_good;
+  // failed solver, a particle non-finite or lost), it is written as a checkpoint and as the last
+  // VTK entry.
+  LastGoodState last_good;
   for (long n = resume.step + 1; n <= steps; ++n) {
+    {
+      auto timer = context.timers.scope("checkpoint");
+      last_good.keep(checkpoint_now(n - 1));
+    }
     coupling::CoupledStepReport step;
     try {
-      {
-        auto timer = context.timers.scope("checkpoint");
-        last_good = checkpoint_now(n - 1);
-      }
       auto timer = context.timers.scope("coupled step");
       step = r.coupled->step(dt);
     } catch (const RunError& e) {
       progress.finish();
-      const fs::path file = io::write_checkpoint(context.results, n - 1, *last_good);
-      restore_coupled_any_mesh_checkpoint(*last_good, identity, objects);
-      snapshot(r.fluid->time(), false);
-      throw RunError(fmt::format(
-          "{}\nthe last good state, after step {} (t = {:.6g} s), is written: checkpoint {}{}",
-          e.what(), n - 1, r.fluid->time(), file.string(),
-          run.output.vtk ? " and the last entries of fields.pvd and particles.pvd" : ""));
+      throw last_good.stop(
+          context.results, e,
+          [&](const io::CheckpointFile& good) {
+            restore_coupled_any_mesh_checkpoint(good, identity, objects);
+            snapshot(r.fluid->time(), false);
+            return r.fluid->time();
+          },
+          run.output.vtk ? "the last entries of fields.pvd and particles.pvd" : "");
     }
     for (fluid::PumpCurveInlet* pump : pumps) pump->update(*r.fluid, dt);
     t = step.time;

@@ -79,11 +79,11 @@ void check_coupled_checkpoint(const io::CheckpointFile& checkpoint,
                       coupled_case_identity(params, coupling::make_filter_mesh(params)));
 }
 
-io::CheckpointFile make_coupled_checkpoint(const coupling::FilterCaseParams& params,
+io::CheckpointFile make_coupled_checkpoint(const std::string& identity,
                                            const coupling::FilterCaseObjects& o,
                                            const CoupledRunProgress& progress) {
   io::CheckpointFile c;
-  c.add_text("case.identity", coupled_case_identity(params, *o.mesh));
+  c.add_text("case.identity", identity);
   add_fluid_solver_records(c, *o.fluid);
   add_pump_records(c, pumps_of(o));
   add_particle_records(c, *o.particles);
@@ -97,9 +97,9 @@ io::CheckpointFile make_coupled_checkpoint(const coupling::FilterCaseParams& par
 }
 
 CoupledRunProgress restore_coupled_checkpoint(const io::CheckpointFile& c,
-                                              const coupling::FilterCaseParams& params,
+                                              const std::string& identity,
                                               const coupling::FilterCaseObjects& o) {
-  check_case_identity(c, coupled_case_identity(params, *o.mesh));
+  check_case_identity(c, identity);
   const CheckpointRecords r{c};
   // The fluid and the particles first: the coupling reads its id map from the store and its
   // interpolator from the fluid's velocity.

@@ -31,7 +31,8 @@ struct CoupledRunProgress {
 // "key = value" lines naming the case: mesh signature and models.
 std::string coupled_case_identity(const coupling::FilterCaseParams& params, const mesh::Mesh& mesh);
 
-io::CheckpointFile make_coupled_checkpoint(const coupling::FilterCaseParams& params,
+// `identity`: coupled_case_identity of the run's case (computed once per run: it hashes the mesh).
+io::CheckpointFile make_coupled_checkpoint(const std::string& identity,
                                            const coupling::FilterCaseObjects& objects,
                                            const CoupledRunProgress& progress);
 
@@ -44,7 +45,7 @@ void check_coupled_checkpoint(const io::CheckpointFile& checkpoint,
 // Throws InputError naming the file for another case or a record that is missing or has the
 // wrong size.
 CoupledRunProgress restore_coupled_checkpoint(const io::CheckpointFile& checkpoint,
-                                              const coupling::FilterCaseParams& params,
+                                              const std::string& identity,
                                               const coupling::FilterCaseObjects& objects);
 
 }  // namespace frazil::app

@@ -6,7 +6,9 @@
 // fluid run writes them) every output.checkpoint_every_steps steps or
 // output.checkpoint_every_seconds of wall clock, at the end and when interrupted (SIGINT,
 // SIGTERM; interrupt.hpp); `frazil run --restart` continues from one (coupled_checkpoint.hpp),
-// series.csv and the .pvd collections carrying on from the rows and entries they had there.
+// series.csv and the .pvd collections carrying on from the rows and entries they had there. A
+// step that fails writes the state after the last good step as a checkpoint and as the last VTK
+// entries (last_good_state.hpp).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -19,6 +21,7 @@
 #include "app/runner_registry.hpp"
 #include "app/runners/checkpoint_schedule.hpp"
 #include "app/runners/coupled_checkpoint.hpp"
+#include "app/runners/last_good_state.hpp"
 #include "app/runners/snapshot_output.hpp"
 #include "app/setup/fluid_setup.hpp"
 #include "app/setup/particle_setup.hpp"
@@ -201,9 +204,16 @@ void run_filter(RunContext& context, const coupling::FilterCaseParams& params,
     if (warnings++ < 10) spdlog::warn("{}", message);
   };
 
+  // The case identity of the checkpoints, computed once (it hashes the mesh).
+  std::string identity;
+  auto identity_of = [&](const coupling::FilterCaseObjects& objects) -> const std::string& {
+    if (identity.empty()) identity = coupled_case_identity(params, *objects.mesh);
+    return identity;
+  };
   if (restart != nullptr) {
     callbacks.on_restart = [&](const coupling::FilterCaseObjects& objects) {
-      const CoupledRunProgress at = restore_coupled_checkpoint(*restart, params, objects);
+      const CoupledRunProgress at =
+          restore_coupled_checkpoint(*restart, identity_of(objects), objects);
       output.emplace(context.results, at.snapshots);
       drop_figures_after(context.results, run, objects.fluid->time(), params.dt);
       spdlog::info("restart from {}: step {}, t = {} s", restart->source(), at.step,
@@ -227,10 +237,38 @@ void run_filter(RunContext& context, const coupling::FilterCaseParams& params,
       const CoupledRunProgress at{steps_done, static_cast<std::int64_t>(series_rows),
                                   output->collections()};
       checkpoint = io::write_checkpoint(context.results, steps_done,
-                                        make_coupled_checkpoint(params, objects, at));
+                                        make_coupled_checkpoint(identity_of(objects), objects, at));
       schedule.written();
     }
     return signal != 0;
+  };
+  // The state after the last step that went well: when a step fails (divergence, a failed
+  // solver, a particle non-finite or lost), it is written as a checkpoint and as the last VTK
+  // entries.
+  LastGoodState last_good;
+  callbacks.before_step = [&](const coupling::FilterCaseObjects& objects, long steps_done,
+                              std::size_t series_rows) {
+    auto t = context.timers.scope("checkpoint");
+    const CoupledRunProgress at{steps_done, static_cast<std::int64_t>(series_rows),
+                                output->collections()};
+    last_good.keep(make_coupled_checkpoint(identity_of(objects), objects, at));
+  };
+  callbacks.on_failed_step = [&](const coupling::FilterCaseObjects& objects,
+                                 const RunError& error) {
+    progress.finish();
+    throw last_good.stop(
+        context.results, error,
+        [&](const io::CheckpointFile& good) {
+          restore_coupled_checkpoint(good, identity_of(objects), objects);
+          const Real time = objects.fluid->time();
+          // Written unless it is the last entry already (a VTK step).
+          const bool written = last_written && std::abs(time - *last_written) <= 0.5 * params.dt;
+          if (run.output.vtk && !written)
+            output->write_vtk(coupling::coupled_snapshot(time, *objects.mesh, *objects.fluid,
+                                                         *objects.particles, *objects.coupled));
+          return time;
+        },
+        run.output.vtk ? "the last entries of fields.pvd and particles.pvd" : "");
   };
 
   const coupling::FilterCaseResult result =

@@ -28,6 +28,7 @@
 #include "app/runner_registry.hpp"
 #include "app/runners/checkpoint_schedule.hpp"
 #include "app/runners/fluid_checkpoint.hpp"
+#include "app/runners/last_good_state.hpp"
 #include "app/runners/monitor_recorder.hpp"
 #include "app/setup/fluid_setup.hpp"
 #include "core/error.hpp"
@@ -159,21 +160,6 @@ void solve_steady(RunContext& context, FluidSetup& s, fluid::FluidSolver& f,
         s.params.outer_tolerance, r.outer_iterations));
 }
 
-// A step failed: writes the state before it (a checkpoint, and the fields if output.vtk) and
-// returns the error to throw, which says where that state is.
-RunError stopped_at_last_good(const RunContext& context, const FluidSetup& s, fluid::FluidSolver& f,
-                              FieldOutput& output, const io::CheckpointFile& last_good,
-                              const RunError& error) {
-  const std::int64_t good_step = last_good.integers("run.progress").front();
-  const fs::path checkpoint = io::write_checkpoint(context.results, good_step, last_good);
-  restore_fluid_checkpoint(last_good, s, f);
-  if (context.settings.output.vtk) output.write(f, f.time());
-  return RunError(fmt::format(
-      "{}\nthe last good state, after step {} (t = {:.6g} s), is written: checkpoint {}{}",
-      error.what(), good_step, f.time(), checkpoint.string(),
-      context.settings.output.vtk ? " and the last entry of fields.pvd" : ""));
-}
-
 struct TransientEnd {
   Real time = 0.0;
   long step = 0;
@@ -201,15 +187,15 @@ TransientEnd step_in_time(RunContext& context, FluidSetup& s, fluid::FluidSolver
   const long first = resumed != nullptr ? static_cast<long>(resumed->step) + 1 : 1;
   // The state after the last step that went well: when a step fails (divergence), it is
   // written as a checkpoint and as the last entry of fields.pvd.
-  std::optional<io::CheckpointFile> last_good;
+  LastGoodState last_good;
   const std::string identity = fluid_case_identity(s);
   for (long n = first; n <= steps; ++n) {
     {
       auto t = context.timers.scope("checkpoint");
-      last_good = make_fluid_checkpoint(
+      last_good.keep(make_fluid_checkpoint(
           identity, s, f,
           FluidRunProgress{n - 1, static_cast<std::int64_t>(series->rows_written()),
-                           monitors.recordings(), output.entries()});
+                           monitors.recordings(), output.entries()}));
     }
     fluid::StepReport r;
     try {
@@ -217,7 +203,15 @@ TransientEnd step_in_time(RunContext& context, FluidSetup& s, fluid::FluidSolver
       r = f.step(s.time->dt);
     } catch (const RunError& e) {
       progress.finish();
-      throw stopped_at_last_good(context, s, f, output, *last_good, e);
+      const bool vtk = context.settings.output.vtk;
+      throw last_good.stop(
+          context.results, e,
+          [&](const io::CheckpointFile& good) {
+            restore_fluid_checkpoint(good, s, f);
+            if (vtk) output.write(f, f.time());
+            return f.time();
+          },
+          vtk ? "the last entry of fields.pvd" : "");
     }
     end.time = r.time;
     end.step = n;

@@ -4,9 +4,15 @@
 // with code 1 and a message naming the step, the field, the cell and where it is; the state after
 // the third step is a checkpoint that reads back and a fields.pvd entry; series.csv has the three
 // good steps.
+// The built-in filter case (src/app/runners/filter.cpp) does the same: pushed far beyond what its
+// SIMPLE can follow (inlet 1000 m/s, dt 1000 s, three outer iterations without relaxation, the
+// stall check off), its fluid goes non-finite; the state after the last good step is a checkpoint
+// that reads back, with finite values, and the last entry of fields.pvd and particles.pvd.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <regex>
 
 #include "app/runner_registry.hpp"
 #include "cli_harness.hpp"
@@ -77,6 +83,58 @@ TEST(DivergenceStop, WritesTheLastGoodStateAndNamesWhereItFailed) {
   const std::string pvd = testing::slurp(results / "fields.pvd");
   EXPECT_NE(pvd.find("timestep=\"30\""), std::string::npos) << pvd;
   fs::remove_all(dir);
+}
+
+// The number after `key` in `text` (-1 if there is none).
+long number_after(const std::string& text, const std::string& key) {
+  std::smatch m;
+  if (!std::regex_search(text, m, std::regex(key + "([0-9]+)"))) return -1;
+  return std::stol(m[1]);
+}
+
+// The last good state of a failed filter-case run at `results`, `good` steps of `dt`: the
+// checkpoint reads back with finite fluid and particle values, series.csv has the good steps, and
+// the .pvd collections end at its time.
+void expect_last_good_state(const fs::path& results, long good, double dt) {
+  const fs::path checkpoint = io::checkpoint_path(results, good);
+  ASSERT_TRUE(fs::exists(checkpoint));
+  const io::CheckpointFile state = io::CheckpointFile::read(checkpoint);
+  EXPECT_EQ(state.integers("run.progress").front(), good);
+  for (Real p : state.reals("fluid.p")) ASSERT_TRUE(std::isfinite(p));
+  for (Real x : state.reals("particles.position")) ASSERT_TRUE(std::isfinite(x));
+  for (Real v : state.reals("particles.velocity")) ASSERT_TRUE(std::isfinite(v));
+  EXPECT_EQ(testing::lines_of(results / "series.csv"), static_cast<std::size_t>(good) + 1);
+  const std::string time = "timestep=\"" + fmt::format("{}", static_cast<double>(good) * dt) + "\"";
+  for (const char* pvd : {"fields.pvd", "particles.pvd"}) {
+    const std::string text = testing::slurp(results / pvd);
+    const std::size_t last = text.rfind("<DataSet");
+    ASSERT_NE(last, std::string::npos) << pvd;
+    EXPECT_NE(text.find(time, last), std::string::npos) << pvd << ":\n" << text;
+  }
+}
+
+TEST(DivergenceStop, TheFilterCaseWritesTheLastGoodStateWhenItsFluidDiverges) {
+  const fs::path results = fs::temp_directory_path() / "frazil_divergence_stop_filter";
+  fs::remove_all(results);
+  const testing::CliResult r = testing::run_in_process(
+      testing::tiny_filter_run(
+          results, 60,
+          {"time.dt=1000", "fluid.inlet_velocity=1000", "fluid.relax_velocity=1.0",
+           "fluid.relax_pressure=1.0", "fluid.max_outer_iterations=3",
+           "injection.concentration_ppm=1e-6", "coupling.stall_steps=0", "output.figures=false",
+           "output.every_steps=10"}),
+      default_runners());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const long failed = number_after(r.err, "fluid: diverged at step ");
+  ASSERT_GT(failed, 1) << r.err;
+  EXPECT_NE(r.err.find(" at cell "), std::string::npos) << r.err;
+  const std::string good = fmt::format("the last good state, after step {} (t = {:.6g} s)",
+                                       failed - 1, 1000.0 * static_cast<double>(failed - 1));
+  EXPECT_NE(r.err.find(good), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("and the last entries of fields.pvd and particles.pvd"), std::string::npos)
+      << r.err;
+  expect_last_good_state(results, failed - 1, 1000.0);
+  fs::remove_all(results);
 }
 
 }  // namespace
