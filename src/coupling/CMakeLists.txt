@@ -19,6 +19,7 @@ add_library(frazil_coupling
   coupled_step_stages.cpp
   coupled_step_closures.cpp
   coupled_step_particles.cpp
+  particle_faults.cpp
   coupled_step_state.cpp
   deposit_monitor.cpp
   zone_face_locator.cpp

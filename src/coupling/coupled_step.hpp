@@ -16,7 +16,10 @@
 //   interpolate           u^(n+1), grad p + rho g for the particles (interpolation.hpp)
 //   particles + contacts  forces, contact projection with effective masses, move, boundary
 //                         interactions (particle_system.hpp), sub-cycled with the fluid frozen
-//                         when 2 dt v_max > r_min; drag impulses summed over sub-steps
+//                         when 2 dt v_max > r_min; drag impulses summed over sub-steps;
+//                         a particle non-finite or lost outside the mesh after a sub-step
+//                         stops the run (RunError naming step, time, particle id, quantity,
+//                         value and position; particle_faults.hpp)
 //   exchange              Newton's third law: owed impulse carried to the next step
 //
 // The step's report holds what the stages measured (counts, overlaps, iterations, residuals,
@@ -79,6 +82,8 @@ class CoupledSystem {
                 std::vector<InjectionParams> injections = {});
   ~CoupledSystem();
 
+  // RunError when the step fails: the fluid diverges (fluid_solver.hpp), a particle ends a
+  // sub-step non-finite or outside the mesh (particle_faults.hpp).
   CoupledStepReport step(Real dt);
 
   const SolidFraction& solid_fraction() const { return *deposition_; }
@@ -150,6 +155,7 @@ class CoupledSystem {
   void linearise_drag(Real dt);
   // Parts of the particle stage (coupled_step_particles.cpp).
   int substeps_for(Real dt) const;
+  void check_particles() const;  // RunError for the first faulty particle
   void mark_particles_in_contact();
   static void add_substep_report(const particles::StepReport& pr, CoupledStepReport& r);
   void sync_particle_ids();  // the id map follows the store; arrays by id grow with it

@@ -1,12 +1,18 @@
 // The particle stage of CoupledSystem::step (coupled_step.hpp, method.md §4.8 step 5): the
 // particle step of particle_system.hpp (forces, contact projection, move, boundary
 // interactions) with the fluid frozen at u^(n+1), sub-stepped when 2 dt v_max > r_min, the drag
-// impulses summed by particle id over the sub-steps.
+// impulses summed by particle id over the sub-steps; after each sub-step, a particle with a
+// non-finite position or velocity, or lost outside the mesh, stops the run (particle_faults.hpp).
 
 #include "coupling/coupled_step.hpp"
 
 #include <algorithm>
 #include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "coupling/particle_faults.hpp"
 
 namespace frazil::coupling {
 
@@ -24,9 +30,21 @@ void CoupledSystem::step_particles(Real dt, CoupledStepReport& r) {
     ids_.scatter_add(particles_->drag_impulse(), j_by_id_);
     particles_->commit(h, pr);
     sync_particle_ids();  // escaped particles were removed
+    check_particles();
     mark_particles_in_contact();
     add_substep_report(pr, r);
   }
+}
+
+// RunError naming the step (counted from the run's start), its end time and the first faulty
+// particle.
+void CoupledSystem::check_particles() const {
+  const auto& st = particles_->store();
+  const std::optional<ParticleFault> fault =
+      find_particle_fault(st.position(), st.velocity(), ids_.ids(), host_by_id_, locator_);
+  if (fault)
+    throw RunError(fmt::format("coupling: step {} (t = {:.6g} s): {}", steps_ + 1, fluid_->time(),
+                               describe(*fault)));
 }
 
 // Sub-steps so that no particle moves more than half the smallest radius in one:

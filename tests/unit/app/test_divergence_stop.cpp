@@ -6,8 +6,10 @@
 // good steps.
 // The built-in filter case (src/app/runners/filter.cpp) does the same: pushed far beyond what its
 // SIMPLE can follow (inlet 1000 m/s, dt 1000 s, three outer iterations without relaxation, the
-// stall check off), its fluid goes non-finite; the state after the last good step is a checkpoint
-// that reads back, with finite values, and the last entry of fields.pvd and particles.pvd.
+// stall check off), its fluid goes non-finite; with time steps 10 000 times its own (10 s) its
+// particles cross the channel's walls in one step and the run stops naming the lost particle,
+// where it is and its velocity. Either way the state after the last good step is a checkpoint that
+// reads back, with finite values, and the last entry of fields.pvd and particles.pvd.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -134,6 +136,34 @@ TEST(DivergenceStop, TheFilterCaseWritesTheLastGoodStateWhenItsFluidDiverges) {
   EXPECT_NE(r.err.find("and the last entries of fields.pvd and particles.pvd"), std::string::npos)
       << r.err;
   expect_last_good_state(results, failed - 1, 1000.0);
+  fs::remove_all(results);
+}
+
+TEST(DivergenceStop, TheFilterCaseNamesAParticleLostThroughAWall) {
+  const fs::path results = fs::temp_directory_path() / "frazil_divergence_stop_lost";
+  fs::remove_all(results);
+  const testing::CliResult r = testing::run_in_process(
+      testing::tiny_filter_run(
+          results, 30,
+          {"time.dt=10", "fluid.inlet_velocity=100", "fluid.relax_velocity=1.0",
+           "fluid.relax_pressure=1.0", "fluid.max_outer_iterations=3", "output.figures=false"}),
+      default_runners());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const long failed = number_after(r.err, "coupling: step ");
+  ASSERT_GT(failed, 1) << r.err;
+  // "particle ID is lost outside the mesh: position (X, Y, Z) is in no cell ... (velocity (...))"
+  std::smatch m;
+  const std::regex lost(
+      "step [0-9]+ \\(t = ([0-9.e+-]+) s\\): particle ([0-9]+) is lost outside the mesh: position "
+      "\\(([-0-9.e+]+), ([-0-9.e+]+), ([-0-9.e+]+)\\) is in no cell and no escape boundary "
+      "removed it \\(velocity \\(");
+  ASSERT_TRUE(std::regex_search(r.err, m, lost)) << r.err;
+  EXPECT_DOUBLE_EQ(std::stod(m[1]), 10.0 * static_cast<double>(failed));
+  // Outside the 2 cm x 1 cm channel, not merely reported so.
+  const double x = std::stod(m[3]), y = std::stod(m[4]);
+  EXPECT_TRUE(x < 0 || x > 0.02 || y < 0 || y > 0.01) << r.err;
+  EXPECT_EQ(std::stod(m[5]), 0.0);
+  expect_last_good_state(results, failed - 1, 10.0);
   fs::remove_all(results);
 }
 

@@ -28,3 +28,5 @@ frazil_add_test(NAME test_coupling_injection_site LABEL unit
   SOURCES test_coupling_injection_site.cpp LIBS frazil_coupling frazil_mesh_gmsh)
 frazil_add_test(NAME test_coupling_injectors LABEL unit
   SOURCES test_coupling_injectors.cpp LIBS frazil_coupling)
+frazil_add_test(NAME test_coupling_particle_faults LABEL unit
+  SOURCES test_coupling_particle_faults.cpp LIBS frazil_coupling)
