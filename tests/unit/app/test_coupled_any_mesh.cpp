@@ -6,7 +6,10 @@
 //   pressure drop and flow rate of the named-patch monitors; a restarted run writes the same
 //   bytes as an uninterrupted one;
 // - a 3D pipe with a filter disk (the mesh's faces and a collapsed plane hold the particles)
-//   runs, balances its particle counts, and builds a deposit on the filter;
+//   runs, balances its particle counts, and builds a deposit on the filter; on a coarser mesh, a
+//   run of 20 steps restarted for 20 more, with particles in flight, captured and in contact at
+//   the checkpoint, writes the same bytes as a run of 40 (series, monitors, VTK of the fields,
+//   particles and contacts, final checkpoint);
 // - `frazil check` finds the case's mistakes before a run: an injector on a patch the mesh does
 //   not have, a deposit monitor on a zone that is not a filter, particles too large for the
 //   cells, a sieve without its cut diameter.
@@ -16,6 +19,8 @@
 
 #include "app/runner_registry.hpp"
 #include "cli_harness.hpp"
+#include "io/checkpoint_file.hpp"
+#include "io/checkpoint_folder.hpp"
 #include "render/csv_table.hpp"
 #include "restart_harness.hpp"
 
@@ -201,6 +206,54 @@ TEST_F(CoupledAnyMesh, APipeWithAFilterDiskRunsAndBuildsADeposit) {
   EXPECT_GT(cake.column("captured").back(), 0);
   EXPECT_GT(cake.column("thickness_max").back(), 2 * 150e-6);
   EXPECT_TRUE(fs::exists(results / "particles.pvd"));
+}
+
+// The pipe on 5 mm tetrahedra (some 700 cells) at 10 000 ppm, with the fluid's monitors too: the
+// first particles reach the filter after about 17 steps; at step 20, where the checkpoint is,
+// some 800 are in flight, some captured and in contact.
+TEST_F(CoupledAnyMesh, APipeRestartedRunWritesTheSameBytesAsAnUninterruptedOne) {
+  std::ofstream(dir_ / "case.toml") << kPipe << R"(
+[monitor.dp]
+type = "pressure_difference"
+patches = ["inlet", "outlet"]
+[monitor.flow]
+type = "flow_rate"
+patch = "outlet"
+)";
+  auto args = [&](const fs::path& out, int steps) {
+    return std::vector<std::string>{"run",   (dir_ / "case.toml").string(),
+                                    "--out", out.string(),
+                                    "--set", "mesh.size=5e-3",
+                                    "--set", "injector.ice.concentration_ppm=10000",
+                                    "--set", "output.every_steps=5",
+                                    "--set", "time.steps=" + std::to_string(steps)};
+  };
+  const fs::path whole = dir_ / "whole", parts = dir_ / "parts";
+  const testing::CliResult a = testing::run_in_process(args(whole, 40), default_runners());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const testing::CliResult b = testing::run_in_process(args(parts, 20), default_runners());
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  std::vector<std::string> again = args(parts, 40);
+  again.push_back("--restart");
+  again.push_back(parts.string());
+  const testing::CliResult c = testing::run_in_process(again, default_runners());
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_NE(testing::slurp(parts / "log.txt").find("restart from"), std::string::npos);
+
+  // At the checkpoint: particles in flight, captured on the filter, contacts solved.
+  const CsvTable series = CsvTable::read(whole / "series.csv");
+  ASSERT_EQ(series.n_rows(), 40u);
+  EXPECT_GT(series.column("in_domain")[19], 100);
+  EXPECT_GT(series.column("contact_iterations")[19], 0);
+  EXPECT_GT(CsvTable::read(whole / "monitors" / "cake.csv").column("captured")[19], 0);
+  const io::CheckpointFile at = io::CheckpointFile::read(io::checkpoint_path(parts, 20));
+  EXPECT_GT(at.integers("particles.id").size(), 100u);
+  EXPECT_GT(at.reals("contact.multipliers").size(), 0u);
+
+  // 3 monitors, 3 .pvd with 8 entries each, series.csv.
+  testing::expect_same_results(whole, parts, 40, 3 + 3 * 9 + 1);
+  EXPECT_EQ(testing::lines_of(parts / "series.csv"), 41u);
+  EXPECT_EQ(testing::lines_of(parts / "monitors" / "dp.csv"), 41u);
 }
 
 // `frazil check` on the 3D pipe with one mistake each: the message names the key and says what
