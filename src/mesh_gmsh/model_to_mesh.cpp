@@ -282,6 +282,7 @@ class Converter {
         for (std::size_t i = 0; i < types.size(); ++i) {
           const std::size_t n = static_cast<std::size_t>(supported_type(types[i])->n_nodes);
           std::array<Index, 4> pts{};
+          placement.elements += elems[i].size();
           for (std::size_t k = 0; k < elems[i].size(); ++k) {
             bool in_fluid = true;
             for (std::size_t j = 0; j < n; ++j) {
@@ -322,6 +323,7 @@ class Converter {
 
   // Where a group's elements lie (counted only when the case gives the roles).
   struct Placement {
+    std::size_t elements = 0;
     bool touches = false;  // some element has all its nodes in the fluid
     std::optional<FaceRef> first_boundary, first_internal;
     void add(int n_cells, const FaceRef& ref) {
@@ -334,7 +336,10 @@ class Converter {
   // faces do (boundary: a wall patch, internal: a face zone without role); else the group stays
   // without a role, an error once one of its faces is met.
   void assign_role(Group& grp, const Placement& placement) {
-    if (!placement.touches) return;
+    if (!placement.touches) {
+      if (opt_.unplaced != nullptr) opt_.unplaced->push_back({grp.name, placement.elements});
+      return;
+    }
     if (grp.spec) {
       if (grp.spec->is_zone()) {
         add_zone(grp, grp.spec->zone_role);

@@ -16,6 +16,8 @@
 //     pyramid orders agree).
 //  4. Every dimension d-1 element of a physical group that touches the fluid (all its nodes are
 //     fluid nodes) is hashed by its sorted node tuple -> (group, element, entity).
+//     A group none of whose elements touches the fluid makes no patch and no zone; it is listed
+//     in options.unplaced when that is given.
 //  5. Each such group gets its role from the caller's mapping if that names it; else from the
 //     naming convention (group_spec.hpp), or, with roles_from_case, from where its faces lie,
 //     counted through a point -> cells index (point_cells.hpp): all on the boundary -> a wall
@@ -30,6 +32,7 @@
 #include "core/error.hpp"
 #include "mesh/mesh.hpp"
 #include "mesh_gmsh/group_spec.hpp"
+#include "mesh_gmsh/read_msh.hpp"
 
 namespace frazil::mesh_gmsh::detail {
 
@@ -39,6 +42,7 @@ struct ModelToMeshOptions {
   std::string fluid_region;      // dimension-d physical group name, or "" (read_msh.hpp)
   bool roles_from_case = false;  // unmapped groups: role from their faces, not their names
   Real scale = 1.0;              // factor on every coordinate, > 0
+  std::vector<UnplacedGroup>* unplaced = nullptr;  // given: the groups that touch no fluid cell
 };
 
 mesh::Mesh model_to_mesh(const ModelToMeshOptions& options);

@@ -45,7 +45,8 @@ void open_msh(const std::filesystem::path& file) {
 }
 
 ModelToMeshOptions conversion_options(const std::string& source, const MshReadOptions& options) {
-  return {source, options.groups, options.fluid_region, options.roles_from_case, options.scale};
+  return {source,        options.groups,  options.fluid_region, options.roles_from_case,
+          options.scale, options.unplaced};
 }
 
 }  // namespace detail

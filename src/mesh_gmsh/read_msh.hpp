@@ -19,7 +19,8 @@
 //   block; all internal -> a face zone with role "" (the case file then sets the real boundary
 //   condition or role by the group's name). Boundary and internal faces are told apart by
 //   counting the fluid cells that have all the nodes of each face element (point_cells.hpp),
-//   the same for .msh 2.2 and 4.1. Every boundary face must be in some group.
+//   the same for .msh 2.2 and 4.1. Every boundary face must be in some group. A group none of
+//   whose elements is a face of a fluid cell makes neither; options.unplaced lists it.
 // - options.scale multiplies every coordinate (1e-3 for a mesh drawn in mm).
 // - Errors are frazil::InputError naming the file: missing file, no "$MeshFormat" header or an
 //   unsupported version, a truncated or inconsistent file (msh_precheck.hpp: counts that do not
@@ -32,17 +33,27 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "mesh/mesh.hpp"
 #include "mesh_gmsh/group_spec.hpp"
 
 namespace frazil::mesh_gmsh {
 
+// A dimension d-1 physical group none of whose elements is a face of a fluid cell (it lies on
+// a curve or surface apart from the fluid, or in another region): it makes no patch and no zone.
+struct UnplacedGroup {
+  std::string name;
+  std::size_t elements = 0;  // its elements of dimension d-1
+};
+
 struct MshReadOptions {
   GroupMap groups;               // explicit physical-group mapping; overrides the others
   std::string fluid_region;      // dimension-d physical group to take; "" = see above
   bool roles_from_case = false;  // any group name; the role follows from the faces (above)
   Real scale = 1.0;              // factor on every coordinate, finite and > 0
+  // Given: filled with the groups that make no patch or zone (UnplacedGroup), in file order.
+  std::vector<UnplacedGroup>* unplaced = nullptr;
 };
 
 mesh::Mesh read_msh(const std::filesystem::path& file, const MshReadOptions& options = {});

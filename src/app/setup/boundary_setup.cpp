@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "app/setup/case_expressions.hpp"
+#include "app/setup/mesh_setup.hpp"
 #include "core/config_reader.hpp"
 #include "core/suggest.hpp"
 #include "fluid/inlet_profiles.hpp"
@@ -118,7 +119,8 @@ fluid::PatchBc condition_of(const config::ResolvedTable& table, const mesh::Mesh
 
 BoundarySetup build_boundary_conditions(const config::ResolvedConfig& config,
                                         const mesh::Mesh& mesh, Real density,
-                                        const std::vector<std::string>& default_walls) {
+                                        const std::vector<std::string>& default_walls,
+                                        const std::vector<mesh_gmsh::UnplacedGroup>& unplaced) {
   std::vector<std::string> patch_names;
   for (const mesh::Patch& patch : mesh.patches()) patch_names.push_back(patch.name);
   std::vector<config::Diagnostic> problems;
@@ -128,7 +130,10 @@ BoundarySetup build_boundary_conditions(const config::ResolvedConfig& config,
     table.mark_used();
     if (mesh.find_patch(table.name()) == nullptr) {
       std::string message = fmt::format("the mesh has no patch '{}'", table.name());
-      if (auto guess = closest_match(table.name(), patch_names))
+      const std::string note = unplaced_group_note(unplaced, table.name());
+      if (!note.empty())
+        message += note;
+      else if (auto guess = closest_match(table.name(), patch_names))
         message += fmt::format("; did you mean '{}'?", *guess);
       message += fmt::format(" (patches: {})", fmt::join(patch_names, ", "));
       problems.push_back({table.header(), fmt::format("{}: {}", table.title(), message)});

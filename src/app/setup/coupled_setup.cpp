@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "app/setup/collect_problems.hpp"
+#include "app/setup/mesh_setup.hpp"
 #include "app/setup/particle_setup.hpp"
 #include "core/config_reader.hpp"
 #include "core/suggest.hpp"
@@ -63,8 +64,9 @@ void read_filters(const config::ResolvedConfig& cfg, CoupledSetup& s) {
     t.mark_used();
     const mesh::FaceZone* zone = zone_named(mesh, t.name());
     if (zone == nullptr)
-      throw t.error(
-          fmt::format("the mesh has no face zone '{}' (zones: {})", t.name(), zone_names(mesh)));
+      throw t.error(fmt::format("the mesh has no face zone '{}'{} (zones: {})", t.name(),
+                                unplaced_group_note(s.fluid.unplaced_groups, t.name()),
+                                zone_names(mesh)));
     if (zone->faces.empty())
       throw t.error(fmt::format("the face zone '{}' has no faces", t.name()));
     FilterZoneSetup f;

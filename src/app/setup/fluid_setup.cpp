@@ -59,16 +59,18 @@ void read_time_keys(const config::ResolvedConfig& cfg, FluidSetup& s) {
   s.time = read_time_settings(cfg);
 }
 
+// `unplaced`: the mesh file's groups that made no zone (the message then says why).
 const mesh::FaceZone& find_zone(const config::ResolvedTable& t, const mesh::Mesh& mesh,
-                                const std::string& name, std::string_view key = {}) {
+                                const std::string& name, std::string_view key = {},
+                                const std::vector<mesh_gmsh::UnplacedGroup>& unplaced = {}) {
   const auto found = std::find_if(mesh.face_zones().begin(), mesh.face_zones().end(),
                                   [&](const mesh::FaceZone& z) { return z.name == name; });
   if (found != mesh.face_zones().end()) return *found;
   std::vector<std::string> names;
   for (const mesh::FaceZone& z : mesh.face_zones()) names.push_back(z.name);
-  const std::string message =
-      fmt::format("the mesh has no face zone '{}' (zones: {})", name,
-                  names.empty() ? std::string("none") : fmt::format("{}", fmt::join(names, ", ")));
+  const std::string message = fmt::format(
+      "the mesh has no face zone '{}'{} (zones: {})", name, unplaced_group_note(unplaced, name),
+      names.empty() ? std::string("none") : fmt::format("{}", fmt::join(names, ", ")));
   throw key.empty() ? t.error(message) : t.error_at(key, message);
 }
 
@@ -132,7 +134,8 @@ std::unique_ptr<fluid::Valve> read_valve(const config::ResolvedTable& t, const m
 
 // The porous_medium and valve zones (porous jump zones of the solver); several of each.
 JumpZones read_zones(const config::ResolvedConfig& cfg, const mesh::Mesh& mesh,
-                     const fluid::FluidParams& params, bool steady) {
+                     const fluid::FluidParams& params, bool steady,
+                     const std::vector<mesh_gmsh::UnplacedGroup>& unplaced) {
   JumpZones zones;
   std::vector<const config::ResolvedTable*> valves;
   std::vector<Index> jump_faces;
@@ -140,7 +143,7 @@ JumpZones read_zones(const config::ResolvedConfig& cfg, const mesh::Mesh& mesh,
   for (const config::ResolvedTable& t : cfg.tables("zone")) {
     if (t.type() != "porous_medium" && t.type() != "valve") continue;
     t.mark_used();
-    const mesh::FaceZone& found = find_zone(t, mesh, t.name());
+    const mesh::FaceZone& found = find_zone(t, mesh, t.name(), {}, unplaced);
     if (params.order != 1)
       throw t.error(
           fmt::format("a {} zone works at fluid.order = 1 only, not {}", t.type(), params.order));
@@ -188,14 +191,17 @@ std::vector<std::string> cut_baffles(const config::ResolvedConfig& cfg,
 
 FluidSetup build_fluid_setup(const config::ResolvedConfig& cfg) {
   FluidSetup s;
-  s.mesh = std::make_unique<mesh::Mesh>(build_mesh(cfg));
+  CaseMesh case_mesh = build_case_mesh(cfg);
+  s.mesh = std::make_unique<mesh::Mesh>(std::move(case_mesh.mesh));
+  s.unplaced_groups = std::move(case_mesh.unplaced);
   s.params = read_fluid_params(cfg);
   std::vector<config::Diagnostic> problems;
   std::vector<std::string> baffle_sides;
   collect_problems(problems, [&] { baffle_sides = cut_baffles(cfg, s.mesh); });
   collect_problems(problems, [&] { read_time_keys(cfg, s); });
   collect_problems(problems, [&] {
-    BoundarySetup b = build_boundary_conditions(cfg, *s.mesh, s.params.density, baffle_sides);
+    BoundarySetup b =
+        build_boundary_conditions(cfg, *s.mesh, s.params.density, baffle_sides, s.unplaced_groups);
     s.boundary = std::make_unique<fluid::BoundaryConditions>(std::move(b.conditions));
     s.pumps = std::move(b.pumps);
   });
@@ -208,7 +214,7 @@ FluidSetup build_fluid_setup(const config::ResolvedConfig& cfg) {
     s.initial_pressure = compile_expression(cfg, "initial.pressure", constants);
   });
   collect_problems(problems, [&] {
-    JumpZones zones = read_zones(cfg, *s.mesh, s.params, s.steady);
+    JumpZones zones = read_zones(cfg, *s.mesh, s.params, s.steady, s.unplaced_groups);
     s.porous_zones = std::move(zones.porous);
     s.valves = std::move(zones.valves);
   });
@@ -241,6 +247,8 @@ std::string FluidSetup::summary() const {
                                  mesh->n_cells(), mesh->n_faces(), mesh::quality_summary(*mesh));
   if (mesh::connected_region_sizes(*mesh).size() > 1)
     text += fmt::format("  warning  the mesh has {}\n", mesh::disconnected_regions_note(*mesh));
+  for (const mesh_gmsh::UnplacedGroup& g : unplaced_groups)
+    text += fmt::format("  warning  {}\n", unplaced_group_warning(g));
   text += fmt::format("  fluid    {}, MLS degree {}\n",
                       steady ? (params.algorithm == "simplec" ? "steady SIMPLEC" : "steady SIMPLE")
                              : fmt::format("transient {} {}, dt = {} s, {} steps", params.algorithm,

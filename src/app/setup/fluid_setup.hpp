@@ -18,6 +18,7 @@
 #include "fluid/pump_curve_inlet.hpp"
 #include "fluid/valve.hpp"
 #include "mesh/mesh.hpp"
+#include "mesh_gmsh/read_msh.hpp"
 
 namespace frazil::app {
 
@@ -30,6 +31,8 @@ struct PorousZone {
 struct FluidSetup {
   // Held by pointer: the boundary conditions, monitors and solver refer to it.
   std::unique_ptr<mesh::Mesh> mesh;
+  // The mesh file's physical groups with no face on the fluid (no patch, no zone): warnings.
+  std::vector<mesh_gmsh::UnplacedGroup> unplaced_groups;
   fluid::FluidParams params;
   bool steady = false;
   std::optional<TimeSettings> time;  // transient runs

@@ -19,7 +19,8 @@ fs::path case_relative(const config::ResolvedConfig& cfg, const std::string& fil
   return fs::path(cfg.source_name()).parent_path() / path;
 }
 
-mesh::Mesh mesh_from_file(const config::ResolvedConfig& cfg) {
+mesh::Mesh mesh_from_file(const config::ResolvedConfig& cfg,
+                          std::vector<mesh_gmsh::UnplacedGroup>& unplaced) {
   const std::string& file = cfg.get_string("mesh.file");
   const fs::path path = case_relative(cfg, file);
   std::error_code ec;
@@ -29,6 +30,7 @@ mesh::Mesh mesh_from_file(const config::ResolvedConfig& cfg) {
   mesh_gmsh::GeoMeshOptions options;
   options.roles_from_case = true;  // any group name; [boundary.<name>] and [zone.<name>] say
   options.scale = cfg.get_real("mesh.scale");
+  options.unplaced = &unplaced;
   if (extension == ".msh") return mesh_gmsh::read_msh(path, options);
   if (extension == ".geo") {
     if (cfg.has("mesh.size")) options.size = cfg.get_real("mesh.size");
@@ -71,13 +73,37 @@ mesh::Mesh generated_mesh(const config::ResolvedConfig& cfg) {
 
 }  // namespace
 
-mesh::Mesh build_mesh(const config::ResolvedConfig& cfg) {
+CaseMesh build_case_mesh(const config::ResolvedConfig& cfg) {
   if (cfg.has("mesh.file")) {
     if (cfg.entry("mesh.generator").origin != config::Origin::default_value)
       throw cfg.error_at("mesh.generator", "give either mesh.file or mesh.generator, not both");
-    return mesh_from_file(cfg);
+    std::vector<mesh_gmsh::UnplacedGroup> unplaced;
+    mesh::Mesh mesh = mesh_from_file(cfg, unplaced);
+    return {std::move(mesh), std::move(unplaced)};
   }
-  return generated_mesh(cfg);
+  return {generated_mesh(cfg), {}};
+}
+
+mesh::Mesh build_mesh(const config::ResolvedConfig& cfg) {
+  return build_case_mesh(cfg).mesh;
+}
+
+std::string unplaced_group_warning(const mesh_gmsh::UnplacedGroup& group) {
+  return fmt::format(
+      "physical group '{}' ({} element{}) has no face on a fluid cell: it is no patch and no zone",
+      group.name, group.elements, group.elements == 1 ? "" : "s");
+}
+
+std::string unplaced_group_note(const std::vector<mesh_gmsh::UnplacedGroup>& unplaced,
+                                const std::string& name) {
+  for (const mesh_gmsh::UnplacedGroup& g : unplaced) {
+    if (g.name != name) continue;
+    return fmt::format(
+        ": the mesh file's physical group '{}' has {} element{} and none is a face of a fluid cell "
+        "(0 faces); put the group on the fluid's faces or remove the table",
+        name, g.elements, g.elements == 1 ? "" : "s");
+  }
+  return "";
 }
 
 std::string mesh_source_text(const config::ResolvedConfig& cfg) {

@@ -212,7 +212,7 @@ TEST(BadInputCatalogueTable, TheSharedInputsAreValid) {
     EXPECT_EQ(r.exit_code, 0) << item.path() << "\n" << r.err;
     ++n;
   }
-  EXPECT_EQ(n, 7u);
+  EXPECT_EQ(n, 8u);
   fs::remove_all(cwd);
 }
 

@@ -197,6 +197,28 @@ TEST_F(FluidRunners, TotalPressureInletDrivesTheFlowThroughAScreen) {
   EXPECT_NEAR(last_row(out_ / "monitors" / "outflow.csv")["q"], u * height, 1e-6 * u * height);
 }
 
+// A physical group of the mesh file with no face on the fluid (tests/data/bad/valid/
+// square_stray_group.geo: 'spare', two line elements beside the square) makes no patch: `frazil
+// check` and `frazil run` say so with its element count, and the case needs no table for it.
+TEST_F(FluidRunners, AGroupWithoutFacesOnTheFluidIsAWarningWithItsCount) {
+  const std::string file = std::string(FRAZIL_TEST_DATA_DIR) + "/bad/valid/stray_group_case.toml";
+  const std::string warning =
+      "warning  physical group 'spare' (2 elements) has no face on a fluid cell: it is no patch "
+      "and no zone";
+  const auto check = run_in_process({"check", file}, default_runners());
+  EXPECT_EQ(check.exit_code, 0) << check.err;
+  EXPECT_NE(check.out.find(warning), std::string::npos) << check.out;
+  EXPECT_NE(check.out.find("patches  inlet (2 faces), outlet (2 faces), wall (4 faces)\n"),
+            std::string::npos)
+      << check.out;
+  const auto run = run_in_process(
+      {"run", file, "--out", (out_ / "stray").string(), "--set", "fluid.viscosity=0.1", "--set",
+       "fluid.density=1.0", "--set", "output.figures=false"},
+      default_runners());
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(slurp(out_ / "stray" / "log.txt").find(warning), std::string::npos);
+}
+
 // The resolved case a run writes (results/case.toml) is a case file: `frazil check` and
 // `frazil run` take it as it is, for the fluid and the coupled solver.
 TEST_F(FluidRunners, TheWrittenCaseFileChecksAndRuns) {

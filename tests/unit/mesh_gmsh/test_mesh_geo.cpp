@@ -164,6 +164,29 @@ TEST(MeshGeo, DescribeShowsAZoneWithoutRole) {
   EXPECT_NE(text.find("screen: role none (set by the case)"), std::string::npos) << text;
 }
 
+// A group whose elements lie apart from the fluid (a line beside the square) makes no patch and no
+// zone; the reader lists it with its element count when asked, and the groups on the fluid as
+// before.
+TEST(MeshGeo, AGroupWithNoFaceOnTheFluidIsListedAsUnplaced) {
+  GeoMeshOptions options = from_case();
+  std::vector<UnplacedGroup> unplaced;
+  options.unplaced = &unplaced;
+  const mesh::Mesh m =
+      mesh_geo(std::string(FRAZIL_TEST_DATA_DIR) + "/bad/valid/square_stray_group.geo", options);
+  ASSERT_EQ(unplaced.size(), 1u);
+  EXPECT_EQ(unplaced[0].name, "spare");
+  EXPECT_EQ(unplaced[0].elements, 2u);  // a line of 1 m at the points' size 0.5 m
+  EXPECT_EQ(m.find_patch("spare"), nullptr);
+  ASSERT_NE(m.find_patch("wall"), nullptr);
+  EXPECT_EQ(m.find_patch("wall")->size, 4);
+  EXPECT_TRUE(m.face_zones().empty());
+
+  std::vector<UnplacedGroup> none;
+  options.unplaced = &none;
+  mesh_geo(kChannel, options);
+  EXPECT_TRUE(none.empty());
+}
+
 TEST(MeshGeo, SyntaxErrorNamesTheFileAndTheLine) {
   const std::string path = kDir + "malformed/syntax_error.geo";
   try {
