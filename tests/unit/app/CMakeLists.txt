@@ -1,5 +1,5 @@
 frazil_add_test(NAME test_app_cases LABEL unit
-  SOURCES test_malformed_cases.cpp test_case_schema.cpp test_case_format_doc.cpp
+  SOURCES test_case_schema.cpp test_case_format_doc.cpp
   LIBS frazil_app_lib)
 frazil_add_test(NAME test_app_cli LABEL unit
   SOURCES test_cli_exit_codes.cpp test_run_command.cpp test_mesh_plot_commands.cpp
@@ -9,7 +9,7 @@ frazil_add_test(NAME test_app_cli LABEL unit
 add_dependencies(test_app_cli frazil)
 target_compile_definitions(test_app_cli PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
 frazil_add_test(NAME test_app_fluid_runners LABEL unit
-  SOURCES test_fluid_runners.cpp test_fluid_case_errors.cpp
+  SOURCES test_fluid_runners.cpp
   LIBS frazil_app_lib)
 add_dependencies(test_app_fluid_runners frazil)
 target_compile_definitions(test_app_fluid_runners PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")

@@ -53,8 +53,15 @@ inline CliResult run_executable(const std::vector<std::string>& args) {
   const auto out_file = dir / ("frazil_cli_out_" + tag);
   const auto err_file = dir / ("frazil_cli_err_" + tag);
   std::string command = shell_quote(FRAZIL_EXECUTABLE);
-  for (const std::string& a : args) command += " " + shell_quote(a);
-  command += " >" + shell_quote(out_file.string()) + " 2>" + shell_quote(err_file.string());
+  // Appended piece by piece: GCC 12 reports a false -Wrestrict for `" " + std::string&&` here.
+  for (const std::string& a : args) {
+    command += ' ';
+    command += shell_quote(a);
+  }
+  command += " >";
+  command += shell_quote(out_file.string());
+  command += " 2>";
+  command += shell_quote(err_file.string());
   const int status = std::system(command.c_str());
   CliResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

@@ -4,7 +4,8 @@
 // "LOCATION: error: " (FILE:LINE:COL for text, the file alone for binary input, "frazil" or
 // "--set ARG" for the command line) followed by each of its fragments, and leave the results
 // folder it was given exactly as it was: a file written before the run and, for the checkpoint
-// entries, the results of the run being continued, byte for byte, with nothing added.
+// entries, the results of the run being continued, byte for byte, with nothing added. A case file
+// that `frazil check` refuses (the case_ entries) is refused by `frazil run` with the same line.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -160,6 +161,16 @@ TEST_P(BadInputCatalogue, ExitsWithItsCodeAndMessageAndLosesNothing) {
   std::vector<std::string> in_cwd;
   for (const auto& e : fs::directory_iterator(cwd)) in_cwd.push_back(e.path().filename());
   EXPECT_EQ(in_cwd, std::vector<std::string>{"results"}) << "the run wrote beside its folder";
+
+  // A case file that `frazil check` refuses, `frazil run` refuses the same way before it writes.
+  if (entry.name.rfind("case_", 0) == 0 && entry.command.rfind("check ", 0) == 0) {
+    const std::string command = "run " + entry.command.substr(6) + " --out {out}";
+    const Outcome run = run_frazil(split(substitute(command, out), ' '), cwd, cwd);
+    EXPECT_EQ(run.exit_code, entry.exit_code) << run.err;
+    EXPECT_EQ(run.out, "") << "stdout of a refused run";
+    EXPECT_EQ(run.err.substr(0, run.err.find('\n')), first) << "run and check differ";
+    EXPECT_TRUE(snapshot(out) == before) << "the refused run changed the results folder";
+  }
   fs::remove_all(cwd);
 }
 
@@ -183,6 +194,23 @@ TEST(BadInputCatalogueTable, CoversEveryKindOfInput) {
   }
   EXPECT_TRUE(std::any_of(entries.begin(), entries.end(), [](const BadInput& e) {
     return e.command.rfind("run ", 0) == 0 && e.command.find("--restart") != std::string::npos;
+  }));
+  // Every class of error the case reader reports, and a case file made bad by --set.
+  for (const char* fragment :
+       {"unknown key", "did you mean", "expected a real number", "missing required key",
+        "is out of range", "is not one of", "TOML syntax error", "elements, expected exactly",
+        "may be defined only once", "is not a finite number"}) {
+    EXPECT_TRUE(std::any_of(entries.begin(), entries.end(),
+                            [&](const BadInput& e) {
+                              return std::any_of(e.fragments.begin(), e.fragments.end(),
+                                                 [&](const std::string& f) {
+                                                   return f.find(fragment) != std::string::npos;
+                                                 });
+                            }))
+        << "no entry expects \"" << fragment << "\"";
+  }
+  EXPECT_TRUE(std::any_of(entries.begin(), entries.end(), [](const BadInput& e) {
+    return e.name.rfind("case_", 0) == 0 && e.command.find(" --set ") != std::string::npos;
   }));
 }
 

@@ -1,5 +1,6 @@
 // The executable's contract: exit codes 0 / 2 / 1 and diagnostics on stderr in the
-// "FILE:LINE:COL: error: MESSAGE" form, never a crash.
+// "FILE:LINE:COL: error: MESSAGE" form, never a crash (each bad input of tests/data/bad/ in
+// test_app_bad_input_catalogue.cpp).
 #include <gtest/gtest.h>
 
 #include "app/case_schema.hpp"
@@ -7,7 +8,6 @@
 #include "core/config_doc.hpp"
 #include "core/error.hpp"
 #include "frazil/version.hpp"
-#include "malformed_case.hpp"
 
 namespace frazil::app {
 namespace {
@@ -16,23 +16,6 @@ using testing::run_executable;
 using testing::run_in_process;
 
 const std::string kValid = std::string(FRAZIL_TEST_DATA_DIR) + "/cases/valid/";
-
-TEST(CliExitCodes, EveryMalformedCaseExitsTwoWithItsMessageOnStderr) {
-  for (const testing::MalformedCase& c : testing::malformed_cases()) {
-    for (const char* command : {"check", "run"}) {
-      std::vector<std::string> args{command, c.file.string()};
-      for (const std::string& o : c.overrides) {
-        args.push_back("--set");
-        args.push_back(o);
-      }
-      const testing::CliResult r = run_executable(args);
-      EXPECT_EQ(r.exit_code, 2) << command << " " << c.file << "\n" << r.err;
-      EXPECT_EQ(r.err.rfind(c.expected_prefix(), 0), 0u) << command << ": " << r.err;
-      EXPECT_NE(r.err.find(c.expect_message), std::string::npos) << command << ": " << r.err;
-      EXPECT_TRUE(r.out.empty()) << r.out;
-    }
-  }
-}
 
 TEST(CliExitCodes, VersionPrintsVersionAndGitHash) {
   const testing::CliResult r = run_executable({"--version"});

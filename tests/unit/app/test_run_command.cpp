@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "app/case_schema.hpp"
+#include "app/runner_registry.hpp"
 #include "cli_harness.hpp"
 #include "core/config_reader.hpp"
 #include "core/progress.hpp"
@@ -117,9 +118,9 @@ TEST_F(RunCommandTest, CheckPrintsOkAndASummary) {
 }
 
 TEST_F(RunCommandTest, CheckListsEveryProblem) {
-  const std::string file = std::string(FRAZIL_TEST_DATA_DIR) + "/cases/malformed/out_of_range.toml";
+  const std::string file = std::string(FRAZIL_TEST_DATA_DIR) + "/bad/case_out_of_range.toml";
   const testing::CliResult r = run_in_process(
-      {"check", file, "--set", "time.dt=0", "--set", "physics.gravity=[1]"}, test_runners());
+      {"check", file, "--set", "time.dt=0", "--set", "physics.gravity=[1]"}, default_runners());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 3) << r.err;
 }

@@ -5,7 +5,7 @@
 // checkpoint before the opening, or after it, ends as the uninterrupted run does, byte for byte
 // (the valve's state and events are in the checkpoint). The physics of the valve is verified in
 // tests/verification/fluid/test_valve.cpp; the mistakes a case can make with its keys in
-// tests/data/cases/bad_fluid/valve_*.toml.
+// tests/data/bad/setup_valve_*.toml.
 #include <gtest/gtest.h>
 
 #include <cmath>
