@@ -3,7 +3,8 @@
 // prisms; each class of malformed file gives its error naming the file.
 //
 // Data: tests/data/msh/*.geo and their .msh files written by the gmsh 4.8 command line (the
-// commands are at the top of each .geo), tests/data/msh/malformed/README.md.
+// commands are at the top of each .geo), tests/data/msh/malformed/README.md and
+// tests/data/bad/README.md.
 
 #include <gtest/gtest.h>
 
@@ -188,7 +189,9 @@ TEST(ReadMsh, ReadingPrintsNothing) {
   ::testing::internal::CaptureStdout();
   ::testing::internal::CaptureStderr();
   const mesh::Mesh m = read_msh(kDir + "channel_v22.msh");
-  EXPECT_THROW(read_msh(kDir + "malformed/truncated.msh"), InputError);
+  EXPECT_THROW(
+      read_msh(std::string(FRAZIL_TEST_DATA_DIR) + "/bad/msh_v41_ascii_channel_truncated.msh"),
+      InputError);
   EXPECT_EQ(::testing::internal::GetCapturedStdout(), "");
   EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
   EXPECT_GT(m.n_cells(), 0);
@@ -214,29 +217,36 @@ TEST(ReadMsh, EveryTruncationIsAnInputError) {
 }
 
 struct Malformed {
-  const char* file;
+  std::string file;  // under tests/data/
   const char* fragment;
 };
 
 // One test for the whole table: each CTest entry is a process, and loading Gmsh's ~90 shared
-// libraries costs more than reading all these files.
+// libraries costs more than reading all these files. The files that are malformed as files are
+// entries of the bad-input catalogue too (tests/data/bad/, run through `frazil mesh`); the
+// others break the naming convention of the physical groups, which only the reader applies.
 TEST(ReadMalformed, EachErrorNamesTheFileAndTheProblem) {
+  const std::string bad = std::string(FRAZIL_TEST_DATA_DIR) + "/bad/";
+  const std::string malformed = kDir + "malformed/";
   const Malformed cases[] = {
-      Malformed{"missing.msh", "not found"},
-      Malformed{"garbage_header.msh", "first line is not '$MeshFormat'"},
-      Malformed{"bad_version.msh", "unsupported .msh format version 3.0"},
-      Malformed{"truncated.msh", "truncated file"},
-      Malformed{"truncated_end.msh", "truncated file"},
-      Malformed{"node_out_of_range.msh", "element 1 refers to node 999, which is not in $Nodes"},
-      Malformed{"no_physical_group.msh", "of entity (dimension 2, tag 2) is in no physical group"},
-      Malformed{"second_order.msh", "'Triangle 6' (Gmsh element type 9)"},
-      Malformed{"points_only.msh", "no 2D or 3D elements"},
-      Malformed{"unknown_group.msh", "physical group 'side'"},
-      Malformed{"patch_inside.msh", "patch group 'wall_mid' has an internal face"},
-      Malformed{"two_groups.msh", "is in the physical groups 'inlet' and 'wall'"},
-      Malformed{"filter_on_boundary.msh", "face zone group 'filter' has a face on the boundary"}};
+      Malformed{malformed + "missing.msh", "not found"},
+      Malformed{bad + "msh_garbage_header.msh", "first line is not '$MeshFormat'"},
+      Malformed{bad + "msh_version_3_0.msh", "unsupported .msh format version 3.0"},
+      Malformed{bad + "msh_v41_ascii_channel_truncated.msh", "truncated file"},
+      Malformed{bad + "msh_v41_binary_channel_truncated_end.msh", "truncated file"},
+      Malformed{bad + "msh_v41_ascii_channel_node_out_of_range.msh",
+                "element 1 refers to node 999, which is not in $Nodes"},
+      Malformed{malformed + "no_physical_group.msh",
+                "of entity (dimension 2, tag 2) is in no physical group"},
+      Malformed{malformed + "second_order.msh", "'Triangle 6' (Gmsh element type 9)"},
+      Malformed{bad + "msh_points_only.msh", "no 2D or 3D elements"},
+      Malformed{malformed + "unknown_group.msh", "physical group 'side'"},
+      Malformed{malformed + "patch_inside.msh", "patch group 'wall_mid' has an internal face"},
+      Malformed{malformed + "two_groups.msh", "is in the physical groups 'inlet' and 'wall'"},
+      Malformed{malformed + "filter_on_boundary.msh",
+                "face zone group 'filter' has a face on the boundary"}};
   for (const Malformed& c : cases) {
-    const std::string path = kDir + "malformed/" + c.file;
+    const std::string& path = c.file;
     SCOPED_TRACE(path);
     try {
       read_msh(path);
