@@ -9,7 +9,8 @@
 // stall check off), its fluid goes non-finite; with time steps 10 000 times its own (10 s) its
 // particles cross the channel's walls in one step and the run stops naming the lost particle,
 // where it is and its velocity. Either way the state after the last good step is a checkpoint that
-// reads back, with finite values, and the last entry of fields.pvd and particles.pvd.
+// reads back, with finite values, and the last entry of fields.pvd and particles.pvd. The coupled
+// runner on any mesh does the same for the channel given through named patches.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -135,6 +136,34 @@ TEST(DivergenceStop, TheFilterCaseWritesTheLastGoodStateWhenItsFluidDiverges) {
   EXPECT_NE(r.err.find(good), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("and the last entries of fields.pvd and particles.pvd"), std::string::npos)
       << r.err;
+  expect_last_good_state(results, failed - 1, 1000.0);
+  fs::remove_all(results);
+}
+
+// The same channel given through named patches (cases/filter2d/case_any_mesh.toml, the coupled
+// runner on any mesh, src/app/runners/coupled.cpp), pushed as far.
+TEST(DivergenceStop, ACoupledRunOnAnyMeshWritesTheLastGoodStateWhenItsFluidDiverges) {
+  const fs::path results = fs::temp_directory_path() / "frazil_divergence_stop_any_mesh";
+  fs::remove_all(results);
+  std::vector<std::string> args{
+      "run", std::string(FRAZIL_SOURCE_DIR) + "/cases/filter2d/case_any_mesh.toml", "--out",
+      results.string()};
+  for (const char* set :
+       {"mesh.length=0.02", "mesh.height=0.01", "mesh.filter_x=0.01", "mesh.nx=20", "mesh.ny=10",
+        "time.steps=60", "time.dt=1000", "boundary.inlet.velocity=[1000.0, 0.0, 0.0]",
+        "fluid.relax_velocity=1.0", "fluid.relax_pressure=1.0", "fluid.max_outer_iterations=3",
+        "injector.ice.concentration_ppm=1e-6", "coupling.stall_steps=0", "output.figures=false",
+        "output.every_steps=10"}) {
+    args.push_back("--set");
+    args.push_back(set);
+  }
+  const testing::CliResult r = testing::run_in_process(args, default_runners());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const long failed = number_after(r.err, "fluid: diverged at step ");
+  ASSERT_GT(failed, 1) << r.err;
+  const std::string good = fmt::format("the last good state, after step {} (t = {:.6g} s)",
+                                       failed - 1, 1000.0 * static_cast<double>(failed - 1));
+  EXPECT_NE(r.err.find(good), std::string::npos) << r.err;
   expect_last_good_state(results, failed - 1, 1000.0);
   fs::remove_all(results);
 }
