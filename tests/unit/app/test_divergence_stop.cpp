@@ -14,8 +14,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
-#include <regex>
 
 #include "app/runner_registry.hpp"
 #include "cli_harness.hpp"
@@ -90,9 +90,11 @@ TEST(DivergenceStop, WritesTheLastGoodStateAndNamesWhereItFailed) {
 
 // The number after `key` in `text` (-1 if there is none).
 long number_after(const std::string& text, const std::string& key) {
-  std::smatch m;
-  if (!std::regex_search(text, m, std::regex(key + "([0-9]+)"))) return -1;
-  return std::stol(m[1]);
+  const std::size_t at = text.find(key);
+  if (at == std::string::npos) return -1;
+  const std::size_t from = at + key.size();
+  const std::string digits = text.substr(from, text.find_first_not_of("0123456789", from) - from);
+  return digits.empty() ? -1 : std::stol(digits);
 }
 
 // The last good state of a failed filter-case run at `results`, `good` steps of `dt`: the
@@ -180,18 +182,26 @@ TEST(DivergenceStop, TheFilterCaseNamesAParticleLostThroughAWall) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const long failed = number_after(r.err, "coupling: step ");
   ASSERT_GT(failed, 1) << r.err;
-  // "particle ID is lost outside the mesh: position (X, Y, Z) is in no cell ... (velocity (...))"
-  std::smatch m;
-  const std::regex lost(
-      "step [0-9]+ \\(t = ([0-9.e+-]+) s\\): particle ([0-9]+) is lost outside the mesh: position "
-      "\\(([-0-9.e+]+), ([-0-9.e+]+), ([-0-9.e+]+)\\) is in no cell and no escape boundary "
-      "removed it \\(velocity \\(");
-  ASSERT_TRUE(std::regex_search(r.err, m, lost)) << r.err;
-  EXPECT_DOUBLE_EQ(std::stod(m[1]), 10.0 * static_cast<double>(failed));
+  // "coupling: step N (t = T s): particle ID is lost outside the mesh: position (X, Y, Z) is in
+  // no cell and no escape boundary removed it (velocity (...))"
+  const std::size_t at = r.err.find("coupling: step ");
+  long step = 0, id = -1;
+  double t = 0, x = 0, y = 0, z = -1;
+  ASSERT_EQ(std::sscanf(r.err.c_str() + at,
+                        "coupling: step %ld (t = %lf s): particle %ld is lost outside the mesh: "
+                        "position (%lf, %lf, %lf)",
+                        &step, &t, &id, &x, &y, &z),
+            6)
+      << r.err;
+  EXPECT_EQ(step, failed);
+  EXPECT_GE(id, 0);
+  EXPECT_NE(r.err.find(") is in no cell and no escape boundary removed it (velocity (", at),
+            std::string::npos)
+      << r.err;
+  EXPECT_DOUBLE_EQ(t, 10.0 * static_cast<double>(failed));
   // Outside the 2 cm x 1 cm channel, not merely reported so.
-  const double x = std::stod(m[3]), y = std::stod(m[4]);
   EXPECT_TRUE(x < 0 || x > 0.02 || y < 0 || y > 0.01) << r.err;
-  EXPECT_EQ(std::stod(m[5]), 0.0);
+  EXPECT_EQ(z, 0.0);
   expect_last_good_state(results, failed - 1, 10.0);
   fs::remove_all(results);
 }
