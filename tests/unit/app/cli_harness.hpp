@@ -53,8 +53,7 @@ inline CliResult run_executable(const std::vector<std::string>& args) {
   const auto out_file = dir / ("frazil_cli_out_" + tag);
   const auto err_file = dir / ("frazil_cli_err_" + tag);
   std::string command = shell_quote(FRAZIL_EXECUTABLE);
-  // Appended piece by piece: GCC 12 takes `" " + std::string&&` for an overlapping copy
-  // (a false -Wrestrict) once this is inlined.
+  // Appended piece by piece: GCC 12 reports a false -Wrestrict for `" " + std::string&&` here.
   for (const std::string& a : args) {
     command += ' ';
     command += shell_quote(a);

@@ -4,8 +4,17 @@
 // with code 1 and a message naming the step, the field, the cell and where it is; the state after
 // the third step is a checkpoint that reads back and a fields.pvd entry; series.csv has the three
 // good steps.
+// The built-in filter case (src/app/runners/filter.cpp) does the same: pushed far beyond what its
+// SIMPLE can follow (inlet 1000 m/s, dt 1000 s, three outer iterations without relaxation, the
+// stall check off), its fluid goes non-finite; with time steps 10 000 times its own (10 s) its
+// particles cross the channel's walls in one step and the run stops naming the lost particle,
+// where it is and its velocity. Either way the state after the last good step is a checkpoint that
+// reads back, with finite values, and the last entry of fields.pvd and particles.pvd. The coupled
+// runner on any mesh does the same for the channel given through named patches.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 
 #include "app/runner_registry.hpp"
@@ -77,6 +86,124 @@ TEST(DivergenceStop, WritesTheLastGoodStateAndNamesWhereItFailed) {
   const std::string pvd = testing::slurp(results / "fields.pvd");
   EXPECT_NE(pvd.find("timestep=\"30\""), std::string::npos) << pvd;
   fs::remove_all(dir);
+}
+
+// The number after `key` in `text` (-1 if there is none).
+long number_after(const std::string& text, const std::string& key) {
+  const std::size_t at = text.find(key);
+  if (at == std::string::npos) return -1;
+  const std::size_t from = at + key.size();
+  const std::string digits = text.substr(from, text.find_first_not_of("0123456789", from) - from);
+  return digits.empty() ? -1 : std::stol(digits);
+}
+
+// The last good state of a failed filter-case run at `results`, `good` steps of `dt`: the
+// checkpoint reads back with finite fluid and particle values, series.csv has the good steps, and
+// the .pvd collections end at its time.
+void expect_last_good_state(const fs::path& results, long good, double dt) {
+  const fs::path checkpoint = io::checkpoint_path(results, good);
+  ASSERT_TRUE(fs::exists(checkpoint));
+  const io::CheckpointFile state = io::CheckpointFile::read(checkpoint);
+  EXPECT_EQ(state.integers("run.progress").front(), good);
+  for (Real p : state.reals("fluid.p")) ASSERT_TRUE(std::isfinite(p));
+  for (Real x : state.reals("particles.position")) ASSERT_TRUE(std::isfinite(x));
+  for (Real v : state.reals("particles.velocity")) ASSERT_TRUE(std::isfinite(v));
+  EXPECT_EQ(testing::lines_of(results / "series.csv"), static_cast<std::size_t>(good) + 1);
+  const std::string time = "timestep=\"" + fmt::format("{}", static_cast<double>(good) * dt) + "\"";
+  for (const char* pvd : {"fields.pvd", "particles.pvd"}) {
+    const std::string text = testing::slurp(results / pvd);
+    const std::size_t last = text.rfind("<DataSet");
+    ASSERT_NE(last, std::string::npos) << pvd;
+    EXPECT_NE(text.find(time, last), std::string::npos) << pvd << ":\n" << text;
+  }
+}
+
+TEST(DivergenceStop, TheFilterCaseWritesTheLastGoodStateWhenItsFluidDiverges) {
+  const fs::path results = fs::temp_directory_path() / "frazil_divergence_stop_filter";
+  fs::remove_all(results);
+  const testing::CliResult r = testing::run_in_process(
+      testing::tiny_filter_run(
+          results, 60,
+          {"time.dt=1000", "fluid.inlet_velocity=1000", "fluid.relax_velocity=1.0",
+           "fluid.relax_pressure=1.0", "fluid.max_outer_iterations=3",
+           "injection.concentration_ppm=1e-6", "coupling.stall_steps=0", "output.figures=false",
+           "output.every_steps=10"}),
+      default_runners());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const long failed = number_after(r.err, "fluid: diverged at step ");
+  ASSERT_GT(failed, 1) << r.err;
+  EXPECT_NE(r.err.find(" at cell "), std::string::npos) << r.err;
+  const std::string good = fmt::format("the last good state, after step {} (t = {:.6g} s)",
+                                       failed - 1, 1000.0 * static_cast<double>(failed - 1));
+  EXPECT_NE(r.err.find(good), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("and the last entries of fields.pvd and particles.pvd"), std::string::npos)
+      << r.err;
+  expect_last_good_state(results, failed - 1, 1000.0);
+  fs::remove_all(results);
+}
+
+// The same channel given through named patches (cases/filter2d/case_any_mesh.toml, the coupled
+// runner on any mesh, src/app/runners/coupled.cpp), pushed as far.
+TEST(DivergenceStop, ACoupledRunOnAnyMeshWritesTheLastGoodStateWhenItsFluidDiverges) {
+  const fs::path results = fs::temp_directory_path() / "frazil_divergence_stop_any_mesh";
+  fs::remove_all(results);
+  std::vector<std::string> args{
+      "run", std::string(FRAZIL_SOURCE_DIR) + "/cases/filter2d/case_any_mesh.toml", "--out",
+      results.string()};
+  for (const char* set :
+       {"mesh.length=0.02", "mesh.height=0.01", "mesh.filter_x=0.01", "mesh.nx=20", "mesh.ny=10",
+        "time.steps=60", "time.dt=1000", "boundary.inlet.velocity=[1000.0, 0.0, 0.0]",
+        "fluid.relax_velocity=1.0", "fluid.relax_pressure=1.0", "fluid.max_outer_iterations=3",
+        "injector.ice.concentration_ppm=1e-6", "coupling.stall_steps=0", "output.figures=false",
+        "output.every_steps=10"}) {
+    args.push_back("--set");
+    args.push_back(set);
+  }
+  const testing::CliResult r = testing::run_in_process(args, default_runners());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const long failed = number_after(r.err, "fluid: diverged at step ");
+  ASSERT_GT(failed, 1) << r.err;
+  const std::string good = fmt::format("the last good state, after step {} (t = {:.6g} s)",
+                                       failed - 1, 1000.0 * static_cast<double>(failed - 1));
+  EXPECT_NE(r.err.find(good), std::string::npos) << r.err;
+  expect_last_good_state(results, failed - 1, 1000.0);
+  fs::remove_all(results);
+}
+
+TEST(DivergenceStop, TheFilterCaseNamesAParticleLostThroughAWall) {
+  const fs::path results = fs::temp_directory_path() / "frazil_divergence_stop_lost";
+  fs::remove_all(results);
+  const testing::CliResult r = testing::run_in_process(
+      testing::tiny_filter_run(
+          results, 30,
+          {"time.dt=10", "fluid.inlet_velocity=100", "fluid.relax_velocity=1.0",
+           "fluid.relax_pressure=1.0", "fluid.max_outer_iterations=3", "output.figures=false"}),
+      default_runners());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const long failed = number_after(r.err, "coupling: step ");
+  ASSERT_GT(failed, 1) << r.err;
+  // "coupling: step N (t = T s): particle ID is lost outside the mesh: position (X, Y, Z) is in
+  // no cell and no escape boundary removed it (velocity (...))"
+  const std::size_t at = r.err.find("coupling: step ");
+  long step = 0, id = -1;
+  double t = 0, x = 0, y = 0, z = -1;
+  ASSERT_EQ(std::sscanf(r.err.c_str() + at,
+                        "coupling: step %ld (t = %lf s): particle %ld is lost outside the mesh: "
+                        "position (%lf, %lf, %lf)",
+                        &step, &t, &id, &x, &y, &z),
+            6)
+      << r.err;
+  EXPECT_EQ(step, failed);
+  EXPECT_GE(id, 0);
+  EXPECT_NE(r.err.find(") is in no cell and no escape boundary removed it (velocity (", at),
+            std::string::npos)
+      << r.err;
+  EXPECT_DOUBLE_EQ(t, 10.0 * static_cast<double>(failed));
+  // Outside the 2 cm x 1 cm channel, not merely reported so.
+  EXPECT_TRUE(x < 0 || x > 0.02 || y < 0 || y > 0.01) << r.err;
+  EXPECT_EQ(z, 0.0);
+  expect_last_good_state(results, failed - 1, 10.0);
+  fs::remove_all(results);
 }
 
 }  // namespace
