@@ -170,13 +170,17 @@ TEST(DivergenceStop, ACoupledRunOnAnyMeshWritesTheLastGoodStateWhenItsFluidDiver
   fs::remove_all(results);
 }
 
+// Steps of 10 s at a 200 m/s inflow carry a particle through a wall within a sub-step after the
+// first step (which the last good state needs). The speed is a setting of the flow's dynamics,
+// not a threshold: with the balanced cell velocities of 1c0556f, 100 m/s lost none in 30 steps,
+// 150 and 200 lose one at step 2, 250 and 300 at step 1.
 TEST(DivergenceStop, TheFilterCaseNamesAParticleLostThroughAWall) {
   const fs::path results = fs::temp_directory_path() / "frazil_divergence_stop_lost";
   fs::remove_all(results);
   const testing::CliResult r = testing::run_in_process(
       testing::tiny_filter_run(
           results, 30,
-          {"time.dt=10", "fluid.inlet_velocity=100", "fluid.relax_velocity=1.0",
+          {"time.dt=10", "fluid.inlet_velocity=200", "fluid.relax_velocity=1.0",
            "fluid.relax_pressure=1.0", "fluid.max_outer_iterations=3", "output.figures=false"}),
       default_runners());
   EXPECT_EQ(r.exit_code, 1) << r.err;
