@@ -5,6 +5,9 @@ add_library(frazil_io
   vtk_unstructured.cpp
   vtk_polydata.cpp
   pvd_collection.cpp
+  xml_tags.cpp
+  vtk_reader.cpp
+  pvd_reader.cpp
   checkpoint_crc32.cpp
   checkpoint_file.cpp
   checkpoint_folder.cpp
