@@ -56,6 +56,14 @@ Range padded_if_degenerate(Range r) {
   return {r.lo - pad, r.hi + pad};
 }
 
+Range with_minimum_relative_span(Range r, double fraction) {
+  if (!std::isfinite(r.lo) || !std::isfinite(r.hi) || r.hi < r.lo) return r;
+  const double need = fraction * std::max(std::abs(r.lo), std::abs(r.hi));
+  if (r.span() >= need) return r;
+  const double mid = 0.5 * (r.lo + r.hi);
+  return {mid - 0.5 * need, mid + 0.5 * need};
+}
+
 std::string superscript(int n) {
   static const char* kDigits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
   std::string s = n < 0 ? "⁻" : "";

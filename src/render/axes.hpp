@@ -43,6 +43,12 @@ std::vector<double> nice_ticks(Range r, int max_ticks = 6);
 Range nice_range(Range r, int max_ticks = 6);
 // A degenerate or non-finite range made usable: [v - 1, v + 1] style padding around v.
 Range padded_if_degenerate(Range r);
+// The range widened about its middle to span at least `fraction` x max(|lo|, |hi|), so that a
+// nearly flat series (a fixed flow rate, 2.499996 ... 2.500006) is drawn flat and does not show
+// its round-off as spikes; a wider range, or a non-finite one, is returned as it is.
+Range with_minimum_relative_span(Range r, double fraction);
+// The smallest relative span of a time series' linear y axis (1 % of its largest magnitude).
+inline constexpr double kMinimumRelativeSpan = 0.01;
 
 // How tick values are printed: value / scale with `decimals` digits; `factor` is the text
 // for the axis label ("×10⁻⁵"), empty when scale = 1.

@@ -88,9 +88,11 @@ SeriesLayout draw_series_plot(Canvas& canvas, const PixelRect& cell, const Serie
     // Only right-axis series: the left axis is drawn over [1, 10].
     yr[0] = plot.y_range ? *plot.y_range : used[0] ? decade_range(yr[0]) : Range{1.0, 10.0};
   } else {
-    yr[0] = plot.y_range ? *plot.y_range : nice_range(yr[0], 6);
+    yr[0] = plot.y_range ? *plot.y_range
+                         : nice_range(with_minimum_relative_span(yr[0], kMinimumRelativeSpan), 6);
   }
-  yr[1] = plot.y2_range ? *plot.y2_range : nice_range(yr[1], 6);
+  yr[1] = plot.y2_range ? *plot.y2_range
+                        : nice_range(with_minimum_relative_span(yr[1], kMinimumRelativeSpan), 6);
 
   const double pt = canvas.pt();
   const double label_h = canvas.text_height(canvas.font(1.1));

@@ -3,8 +3,10 @@
 // (e.g. pressure drop on the left, flow rate on the right), with 1-2-5 ticks, a light grid,
 // axis labels with units, a title and a legend. A NaN in a series breaks its line.
 //
-// Ranges: x defaults to the data range (time from start to end), y to the data range widened
-// to the enclosing nice ticks; either can be fixed.
+// Ranges: x defaults to the data range (time from start to end), y to the data range, widened
+// to at least 1 % of its largest magnitude about its middle (a flat series stays flat instead of
+// showing its round-off; axes.hpp, with_minimum_relative_span) and then to the enclosing nice
+// ticks; either can be fixed.
 //
 // Logarithmic left y axis (y_log): for series that differ by orders of magnitude. Decade ticks
 // with 2..9 x 10^k minor ticks and grid (log_axis.hpp); the default range is the positive data

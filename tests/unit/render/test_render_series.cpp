@@ -89,6 +89,46 @@ TEST(SeriesPlot, TwinAxesPutEachSeriesOnItsOwnScale) {
               1.0 / layout.axes2->scale_y());
 }
 
+// A fixed-velocity run's flow rate, 2.5e-3 with round-off of a few 1e-9: its axis spans at least
+// 1 % of the value, so the noise stays within a pixel or two of a flat line instead of filling
+// the frame with spikes; a series that does vary keeps its own (narrower) nice range.
+TEST(SeriesPlot, FlatSeriesKeepsAMinimumRelativeSpan) {
+  SeriesPlot plot;
+  plot.title = "Flow rate";
+  plot.grid = false;
+  Series q;
+  q.label = "flow rate";
+  for (int i = 0; i <= 200; ++i) {
+    q.x.push_back(1e-3 * i);
+    q.y.push_back(2.5e-3 + ((i * 7919) % 11 - 5) * 1e-9);  // 2.499995e-3 ... 2.500005e-3
+  }
+  q.colour = rgb8(31, 119, 180);
+  plot.series = {q};
+  const auto path = testing::output_dir() / "flat_series.png";
+  const SeriesLayout layout = render_series_plot(path, plot, {});
+  const Range y = layout.axes.y_range();
+  EXPECT_GE(y.span(), 0.01 * 2.5e-3 * (1 - 1e-12));
+  EXPECT_LT(y.lo, 2.5e-3);
+  EXPECT_GT(y.hi, 2.5e-3);
+  EXPECT_LT(y.span(), 0.05 * 2.5e-3);  // not wider than it needs
+  // The drawn line stays within 3 rows of the value's row over the whole run.
+  PngProbe png(path);
+  const double row_of_value = layout.axes.py(2.5e-3);
+  for (double t : {0.03, 0.1, 0.17}) {
+    const int x = static_cast<int>(layout.axes.px(t));
+    const double row = line_row(png, x, *q.colour, static_cast<int>(layout.axes.frame().y) + 2,
+                                static_cast<int>(layout.axes.frame().bottom()) - 2);
+    ASSERT_GT(row, 0.0) << "no line at t = " << t;
+    EXPECT_NEAR(row, row_of_value, 3.0) << "t = " << t;
+  }
+  // A genuine 20 % variation is drawn over (nearly) the whole frame, as before.
+  EXPECT_EQ(with_minimum_relative_span({1.0, 1.2}, kMinimumRelativeSpan).lo, 1.0);
+  EXPECT_EQ(with_minimum_relative_span({1.0, 1.2}, kMinimumRelativeSpan).hi, 1.2);
+  const Range widened = with_minimum_relative_span({-3.0, -3.0}, 0.01);
+  EXPECT_DOUBLE_EQ(widened.lo, -3.015);
+  EXPECT_DOUBLE_EQ(widened.hi, -2.985);
+}
+
 TEST(CsvTable, ReadsColumnsByName) {
   const CsvTable t = CsvTable::parse(
       "# a comment\n time, pressure_drop,flow_rate\n0,1.5,2e-3\n0.001, 2.5 ,\n\n0.002,nan,4e-3\n",
