@@ -1,12 +1,7 @@
 #include "app/monitors/monitor.hpp"
 
-#include <algorithm>
-#include <cmath>
-
-#include <fmt/format.h>
-
 #include "render/csv_table.hpp"
-#include "render/series_plot.hpp"
+#include "render/monitor_figures.hpp"
 
 namespace frazil::app {
 
@@ -36,60 +31,15 @@ void SeriesMonitor::record(const fluid::FluidSolver& fluid, Real time) {
 }
 
 std::vector<std::vector<std::size_t>> SeriesMonitor::figure_groups() const {
-  const std::vector<std::string> unit = units();
-  std::vector<std::vector<std::size_t>> groups;
-  std::vector<std::string> seen;
-  for (std::size_t k = 0; k < unit.size(); ++k) {
-    const auto it = std::find(seen.begin(), seen.end(), unit[k]);
-    if (it == seen.end()) {
-      seen.push_back(unit[k]);
-      groups.push_back({k});
-    } else {
-      groups[static_cast<std::size_t>(it - seen.begin())].push_back(k);
-    }
-  }
-  return groups;
+  return render::groups_by_unit(units());
 }
 
 std::vector<fs::path> SeriesMonitor::draw(const fs::path& directory,
                                           const render::FigureOptions& options, bool steady) const {
-  std::vector<fs::path> files;
-  if (!series_ || series_->rows_written() == 0) return files;
-  fs::create_directories(directory);
+  if (!series_ || series_->rows_written() == 0) return {};
   const render::CsvTable table = render::CsvTable::read(file_);
-  const std::vector<std::string> column = columns();
-  const std::vector<std::string> unit = units();
-  const auto groups = figure_groups();
-  for (std::size_t g = 0; g < groups.size(); ++g) {
-    render::SeriesPlot plot;
-    plot.title = fmt::format("monitor {}", name());
-    if (steady) {
-      plot.x_label = "Iteration";
-      plot.x_unit = "";
-    }
-    plot.y_unit = unit[groups[g].front()];
-    double lo = INFINITY, hi = -INFINITY;
-    for (const std::size_t k : groups[g]) {
-      plot.series.push_back(render::series_from_table(table, "time", column[k], column[k]));
-      for (const double y : plot.series.back().y) {
-        if (!std::isfinite(y)) continue;
-        lo = std::min(lo, y);
-        hi = std::max(hi, y);
-      }
-    }
-    if (!(lo <= hi)) continue;  // nothing finite to draw
-    plot.y_label = groups[g].size() == 1 ? column[groups[g].front()] : "";
-    // A flat series: show a range around it, not its round-off noise.
-    const double span = std::max({std::abs(lo), std::abs(hi), 1e-300});
-    if (hi - lo < 1e-6 * span) plot.y_range = render::Range{lo - 0.05 * span, hi + 0.05 * span};
-    const fs::path file =
-        directory / fmt::format("monitor_{}{}.{}", name(),
-                                groups.size() > 1 ? fmt::format("_{}", g + 1) : std::string(),
-                                render::extension(options.format));
-    render::render_series_plot(file, plot, options);
-    files.push_back(file);
-  }
-  return files;
+  return render::draw_monitor_figures(table, name(), {columns(), units(), figure_groups()},
+                                      directory, options, steady);
 }
 
 }  // namespace frazil::app
