@@ -45,6 +45,9 @@ struct Snapshot {
   std::string particle_unit = "-";
   ForceNetwork contacts;
   std::string force_unit = "N";
+  // The names of the map's axes (the in-plane axes of a 3D cut; not stored in the file).
+  std::string x_label = "x";
+  std::string y_label = "y";
 
   // The field of that name, or nullptr.
   const CellField* find_field(std::string_view name) const;

@@ -71,6 +71,8 @@ MapFigure field_map_of(const Snapshot& s, const CellField& f, const FieldPresent
   MapFigure fig;
   fig.title = with_case(p.title, o);
   fig.time = s.time;
+  fig.x_label = s.x_label;
+  fig.y_label = s.y_label;
   fig.mesh = &s.mesh;
   fig.values = f.values;
   fig.field.quantity = p.symbol;
@@ -81,6 +83,10 @@ MapFigure field_map_of(const Snapshot& s, const CellField& f, const FieldPresent
   if (range) {
     fig.field.vmin = range->lo;
     fig.field.vmax = range->hi;
+  }
+  if (o.particles_on_maps && s.particles.size() > 0) {
+    fig.particles = &s.particles;
+    fig.particle_style.alpha = 0.6;
   }
   return fig;
 }
@@ -213,6 +219,8 @@ std::vector<fs::path> draw_run_figures(const fs::path& figures_dir,
       MapFigure fig;
       fig.title = with_case("Contact forces", o);
       fig.time = s->time;
+      fig.x_label = s->x_label;
+      fig.y_label = s->y_label;
       fig.particles = &s->particles;
       fig.particle_style.alpha = 1.0;
       if (s->particle_quantity != "-") {

@@ -35,6 +35,8 @@ struct RunFigureOptions {
   bool contacts = true;  // contact-network figure per snapshot (if it has particles)
   bool panel = true;     // fields_panel with all snapshots
   bool show_edges = false;
+  // The snapshot's particles drawn over each field map too (a 3D cut: the particles it meets).
+  bool particles_on_maps = false;
   // Shown after each title, e.g. the case name: "Solid fraction — filter_2d".
   std::string case_name;
   // Unit of series.csv's flow_rate: "m³/s" in 3D, "m²/s" (per unit depth) for a 2D run.

@@ -12,3 +12,5 @@ frazil_add_test(NAME test_render_run_comparison LABEL unit SOURCES test_render_r
                 LIBS frazil_render)
 frazil_add_test(NAME test_render_log_axis LABEL unit SOURCES test_render_log_axis.cpp
                 LIBS frazil_render)
+frazil_add_test(NAME test_render_plane_cut LABEL unit SOURCES test_render_plane_cut.cpp
+                LIBS frazil_render frazil_io frazil_mesh)
