@@ -31,6 +31,7 @@ add_library(frazil_app_lib
   setup/fluid_setup.cpp
   setup/particle_setup.cpp
   setup/coupled_setup.cpp
+  report/resolved_case.cpp
   monitors/monitor.cpp
   monitors/sampled_fields.cpp
   monitors/series_monitors.cpp

@@ -67,3 +67,8 @@ frazil_add_test(NAME test_app_second_signal LABEL unit
   LIBS frazil_app_lib frazil_io)
 add_dependencies(test_app_second_signal frazil)
 target_compile_definitions(test_app_second_signal PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
+# `frazil plot` on a short real run (short_filter_run.hpp).
+frazil_add_test(NAME test_app_plot_command LABEL unit
+  SOURCES test_plot_command.cpp
+  LIBS frazil_app_lib)
+target_compile_definitions(test_app_plot_command PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
