@@ -57,9 +57,12 @@ void SnapshotOutput::write_vtk(const coupling::FilterSnapshot& s) {
   io::write_vtu(results_ / field_file, *s.mesh, cells);
   fields_.add(s.time, field_file);
 
+  // 1 (captured) for the particles the deposit holds, when the snapshot says which.
   std::vector<std::int32_t> state(s.particle_state.size());
-  for (std::size_t p = 0; p < state.size(); ++p)
-    state[p] = static_cast<std::int32_t>(s.particle_state[p]);
+  for (std::size_t p = 0; p < state.size(); ++p) {
+    const bool held = p < s.particle_in_deposit.size() && s.particle_in_deposit[p] != 0;
+    state[p] = held ? 1 : static_cast<std::int32_t>(s.particle_state[p]);
+  }
   std::vector<Real> force_magnitude(s.particle_contact_force.size());
   for (std::size_t p = 0; p < force_magnitude.size(); ++p)
     force_magnitude[p] = s.particle_contact_force[p].norm();
