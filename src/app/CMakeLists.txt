@@ -32,6 +32,10 @@ add_library(frazil_app_lib
   setup/particle_setup.cpp
   setup/coupled_setup.cpp
   report/resolved_case.cpp
+  report/clogging_report.cpp
+  report/report_document.cpp
+  report/report_html.cpp
+  report/report_markdown.cpp
   monitors/monitor.cpp
   monitors/sampled_fields.cpp
   monitors/series_monitors.cpp
@@ -47,6 +51,7 @@ add_library(frazil_app_lib
   commands/schema_command.cpp
   commands/mesh_command.cpp
   commands/plot_command.cpp
+  commands/report_command.cpp
   commands/compare_command.cpp
 )
 target_link_libraries(frazil_app_lib PUBLIC frazil_case_schema frazil_core CLI11::CLI11

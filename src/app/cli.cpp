@@ -51,6 +51,7 @@ int run_cli(int argc, const char* const* argv, const RunnerRegistry& runners, st
     add_schema_command(app, context);
     add_mesh_command(app, context);
     add_plot_command(app, context);
+    add_report_command(app, context);
     add_compare_command(app, context);
     try {
       app.parse(argc, argv);

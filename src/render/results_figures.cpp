@@ -78,7 +78,7 @@ ResultsPlot plot_results(const fs::path& results, const ResultsPlotOptions& opti
     throw InputError("results folder does not exist", SourceLocation{results.string(), 0, 0});
   }
   options.figures.figure.validate();
-  const fs::path figures_dir = results / "figures";
+  const fs::path figures_dir = options.out_dir.empty() ? results / "figures" : options.out_dir;
   const std::vector<io::PvdEntry> fields = entries_of(results / "fields.pvd");
   const std::vector<io::PvdEntry> particles = entries_of(results / "particles.pvd");
   const std::vector<io::PvdEntry> contacts = entries_of(results / "contacts.pvd");
@@ -142,7 +142,7 @@ ResultsPlot plot_results(const fs::path& results, const ResultsPlotOptions& opti
 
   const int dim = out.three_d || snapshots.empty() ? 3 : 2;
   const bool steady = series && !series->names().empty() && series->names().front() == "iteration";
-  for (const fs::path& f : monitor_files) {
+  for (const fs::path& f : options.monitors ? monitor_files : std::vector<fs::path>{}) {
     const CsvTable table = CsvTable::read(f);
     if (table.names().empty() || table.names().front() != "time") continue;
     const std::vector<std::string> names(table.names().begin() + 1, table.names().end());

@@ -28,6 +28,8 @@ struct ResultsPlotOptions {
   // plane_offset along it; default: mid_plane() of the grid.
   std::optional<int> plane_axis;
   std::optional<double> plane_offset;
+  std::filesystem::path out_dir;  // where the figures go; empty: RESULTS/figures
+  bool monitors = true;           // the monitor figures too
 };
 
 struct ResultsPlot {

@@ -28,8 +28,12 @@ void add_schema_command(CLI::App& app, const CommandContext& context);
 // frazil mesh CASE.toml|MESH.msh [--vtk OUT.vtu]
 void add_mesh_command(CLI::App& app, const CommandContext& context);
 
-// frazil plot RESULTS_DIR [--format png|svg|pdf] [--width PX] [--dpi DPI]
+// frazil plot RESULTS_DIR [--time T]... [--all] [--plane AXIS[=VALUE]] [--format png|svg|pdf]
+//             [--width PX] [--dpi DPI]
 void add_plot_command(CLI::App& app, const CommandContext& context);
+
+// frazil report RESULTS_DIR [--width PX] [--dpi DPI]: report.html and report.md
+void add_report_command(CLI::App& app, const CommandContext& context);
 
 // frazil compare RUN_DIR... [--label L]... [--column C]... [--out DIR] [--log-y]: series.csv
 // columns of several runs on common figures.

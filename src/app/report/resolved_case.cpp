@@ -80,7 +80,16 @@ ResolvedCase parse_resolved_case(std::string_view text) {
   std::istringstream in{std::string(text)};
   std::string line;
   while (std::getline(in, line)) {
-    const std::string t = trim(line);
+    std::string t = trim(line);
+    bool is_default = false;
+    // A default: "# key = value  # unit, default" (other comments have no " = ").
+    if (!t.empty() && t.front() == '#' && t.find(" = ") != std::string::npos && t.size() >= 7 &&
+        t.compare(t.size() - 7, 7, "default") == 0) {
+      t = trim(t.substr(1));
+      is_default = true;
+    } else if (t.rfind("# [", 0) == 0) {
+      t = trim(t.substr(1));  // a section of defaults only: its header is a comment too
+    }
     if (t.empty() || t.front() == '#') continue;
     if (t.front() == '[') {
       const std::size_t close = t.find(']');
@@ -93,6 +102,7 @@ ResolvedCase parse_resolved_case(std::string_view text) {
     if (eq == std::string::npos || out.sections.empty()) continue;
     const std::size_t hash = comment_start(t);
     ResolvedKey k;
+    k.is_default = is_default;
     k.key = trim(t.substr(0, eq));
     k.value = trim(t.substr(eq + 1, hash == std::string::npos ? std::string::npos : hash - eq - 1));
     if (hash != std::string::npos) {

@@ -2,8 +2,8 @@
 // The resolved case a run writes next to its results (RESULTS/case.toml, core/config_writer.hpp)
 // read back as text, for the commands that look at a finished run (`frazil plot`, `frazil
 // report`) without the case's mesh or the schema of the frazil that wrote it: its tables in
-// file order, each with the keys it sets (a key written as a comment is a default and is left
-// out), their values as written and their unit comments.
+// file order, each with its keys (those the case sets, and the defaults written as comments,
+// flagged), their values as written and their unit comments.
 
 #include <filesystem>
 #include <optional>
@@ -15,14 +15,15 @@ namespace frazil::app {
 
 struct ResolvedKey {
   std::string key;
-  std::string value;  // as written: 0.001, "pipe", [0.5, 1.0]
-  std::string unit;   // the unit of the comment after it ("s", "m/s"), or ""
+  std::string value;        // as written: 0.001, "pipe", [0.5, 1.0]
+  std::string unit;         // the unit of the comment after it ("s", "m/s"), or ""
+  bool is_default = false;  // written as a comment: "# porosity = 0.5  # -, default"
 };
 
 struct ResolvedSection {
   std::string name;  // "time", "boundary.inlet"
   std::vector<ResolvedKey> keys;
-  // The value of a key, or nullopt.
+  // The value of a key (set or default), or nullopt.
   std::optional<std::string> value(std::string_view key) const;
 };
 

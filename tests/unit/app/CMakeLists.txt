@@ -72,3 +72,8 @@ frazil_add_test(NAME test_app_plot_command LABEL unit
   SOURCES test_plot_command.cpp
   LIBS frazil_app_lib)
 target_compile_definitions(test_app_plot_command PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
+# The parts of `frazil report`, on a short real run (short_filter_run.hpp) and on monitor files.
+frazil_add_test(NAME test_app_report_command LABEL unit
+  SOURCES test_report_command.cpp
+  LIBS frazil_app_lib)
+target_compile_definitions(test_app_report_command PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
