@@ -18,6 +18,9 @@ packages=(
   fonts-dejavu-core
   # reading our VTK files back with VTK's own reader in tests (/usr/bin/python3)
   python3-vtk9 python3-numpy
+  # the clogging report opened in a real browser in a test: headless Chromium (/usr/bin/chromium,
+  # run with --no-sandbox as root; tests/regression/app/test_report_in_browser.cpp)
+  chromium
 )
 
 missing=()
