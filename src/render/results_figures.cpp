@@ -134,6 +134,7 @@ ResultsPlot plot_results(const fs::path& results, const ResultsPlotOptions& opti
   });
   o.fields = has_alpha ? std::vector<std::string>{"solid_fraction", "velocity_magnitude"}
                        : std::vector<std::string>{"velocity_magnitude", "pressure"};
+  out.fields = o.fields;
   o.particles_on_maps = out.three_d;
   o.flow_rate_unit = out.three_d ? "m³/s" : "m²/s";
   std::optional<CsvTable> series;

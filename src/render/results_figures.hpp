@@ -36,7 +36,8 @@ struct ResultsPlot {
   std::vector<std::filesystem::path> files;
   std::vector<double> snapshot_times;  // the saved times drawn
   bool three_d = false;
-  std::optional<CutPlane> plane;  // the cut drawn (3D)
+  std::optional<CutPlane> plane;    // the cut drawn (3D)
+  std::vector<std::string> fields;  // the cell fields of the maps, in panel order
 };
 
 // The saved snapshot times of a results folder (fields.pvd, else particles.pvd), in order;

@@ -15,6 +15,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// "Velocity magnitude" -> "velocity magnitude" (ASCII capitals only).
+std::string lower_first(std::string s) {
+  if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z') s[0] = static_cast<char>(s[0] - 'A' + 'a');
+  return s;
+}
+
 std::string num(double v) {
   return fmt::format("{:.4g}", v);
 }
@@ -107,9 +113,13 @@ std::vector<ReportBlock> draw_report_figures(const CloggingReport& r,
                                  ? std::string()
                                  : fmt::format(" at t = {:.4g} s", drawn.snapshot_times.back());
       const std::string cut = drawn.plane ? ", cut " + drawn.plane->description : "";
-      std::string caption = stem == "fields_panel"
-                                ? "Solid fraction and velocity magnitude" + at + cut
-                                : "Particles and contact forces" + at + cut;
+      std::string fields;
+      for (const std::string& f : drawn.fields) {
+        const std::string t = render::field_presentation(f).title;
+        fields += fields.empty() ? t : " and " + lower_first(t);
+      }
+      std::string caption =
+          stem == "fields_panel" ? fields + at + cut : "Particles and contact forces" + at + cut;
       out.push_back({ReportBlock::Kind::figure, caption, {}, {}, stem, fs::relative(f, r.results)});
     }
   }

@@ -14,3 +14,5 @@ frazil_add_test(NAME test_render_log_axis LABEL unit SOURCES test_render_log_axi
                 LIBS frazil_render)
 frazil_add_test(NAME test_render_plane_cut LABEL unit SOURCES test_render_plane_cut.cpp
                 LIBS frazil_render frazil_io frazil_mesh)
+frazil_add_test(NAME test_render_monitor_figures LABEL unit SOURCES test_render_monitor_figures.cpp
+                LIBS frazil_render)
