@@ -173,10 +173,29 @@ void run_coupled(RunContext& context, CoupledSetup& s, const std::string& identi
   const InterruptHandler interrupts;
   CheckpointSchedule schedule(run.checkpoint);
   ProgressBar progress;
-  auto snapshot = [&](Real t, bool figure) {
+  // The particles the deposit monitors hold (state 1 in particles/*.vtp), from those that
+  // measured at step n (after monitors.record); empty when none did.
+  std::vector<char> held;
+  const auto held_at = [&](long n) {
+    held.clear();
+    const std::size_t count = static_cast<std::size_t>(r.particles->store().size());
+    for (const auto& m : s.fluid.monitors) {
+      const auto* deposit = dynamic_cast<const DepositMonitor*>(m.get());
+      if (deposit == nullptr || !(n == steps || n % deposit->every_steps() == 0)) continue;
+      const std::vector<char>& in = deposit->last().in_deposit;
+      if (in.size() != count) continue;
+      held.resize(count, 0);
+      for (std::size_t p = 0; p < count; ++p) held[p] = static_cast<char>(held[p] | in[p]);
+    }
+  };
+  auto snapshot = [&](Real t, bool figure, long n = -1) {
     auto timer = context.timers.scope("output");
-    const coupling::FilterSnapshot snap =
+    coupling::FilterSnapshot snap =
         coupling::coupled_snapshot(t, mesh, *r.fluid, *r.particles, *r.coupled);
+    if (n >= 0) {
+      held_at(n);
+      snap.particle_in_deposit = held;
+    }
     if (run.output.vtk) output.write_vtk(snap);
     if (figure && run.output.figures && mesh.dim() == 2) output.write_figure_data(snap);
   };
@@ -243,7 +262,7 @@ void run_coupled(RunContext& context, CoupledSetup& s, const std::string& identi
     const bool figure = is_figure_time(run, t, dt);
     signal = InterruptHandler::requested();
     if (n % run.output.every_steps == 0 || figure || n == steps || signal != 0)
-      snapshot(t, figure || n == steps);
+      snapshot(t, figure || n == steps, n);
     if (signal != 0 || n == steps || schedule.due(n)) {
       auto timer = context.timers.scope("checkpoint");
       checkpoint = io::write_checkpoint(context.results, n, checkpoint_now(n));

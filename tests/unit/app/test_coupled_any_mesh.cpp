@@ -12,10 +12,13 @@
 //   cells, a sieve without its cut diameter.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "app/runner_registry.hpp"
 #include "cli_harness.hpp"
+#include "io/pvd_reader.hpp"
+#include "io/vtk_reader.hpp"
 #include "render/csv_table.hpp"
 #include "restart_harness.hpp"
 
@@ -201,6 +204,14 @@ TEST_F(CoupledAnyMesh, APipeWithAFilterDiskRunsAndBuildsADeposit) {
   EXPECT_GT(cake.column("captured").back(), 0);
   EXPECT_GT(cake.column("thickness_max").back(), 2 * 150e-6);
   EXPECT_TRUE(fs::exists(results / "particles.pvd"));
+  // The particles the deposit holds at the end are those of state 1 (captured) in the last
+  // particles file.
+  const std::vector<io::PvdEntry> snapshots = io::read_pvd(results / "particles.pvd");
+  ASSERT_FALSE(snapshots.empty());
+  const io::VtkDataSet cloud = io::read_vtk_xml(snapshots.back().file);
+  const std::vector<double>& state = cloud.find_point_array("state")->values;
+  EXPECT_EQ(std::count(state.begin(), state.end(), 1.0),
+            static_cast<long>(cake.column("captured").back()));
 }
 
 // `frazil check` on the 3D pipe with one mistake each: the message names the key and says what
