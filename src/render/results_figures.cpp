@@ -139,7 +139,9 @@ ResultsPlot plot_results(const fs::path& results, const ResultsPlotOptions& opti
   o.flow_rate_unit = out.three_d ? "m³/s" : "m²/s";
   std::optional<CsvTable> series;
   if (has_series) series = CsvTable::read(results / "series.csv");
-  out.files = draw_run_figures(figures_dir, snapshots, series ? &*series : nullptr, o);
+  // A steady fluid run's series is by iteration: no time series figures of its own.
+  const bool timed = series && series->has("time");
+  out.files = draw_run_figures(figures_dir, snapshots, timed ? &*series : nullptr, o);
 
   const int dim = out.three_d || snapshots.empty() ? 3 : 2;
   const bool steady = series && !series->names().empty() && series->names().front() == "iteration";
