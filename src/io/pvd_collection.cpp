@@ -5,34 +5,9 @@
 #include <cstdio>
 
 #include "io/atomic_file.hpp"
+#include "io/xml_tags.hpp"
 
 namespace frazil::io {
-
-namespace {
-// XML attribute escaping for file names.
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-}  // namespace
 
 PvdCollection::PvdCollection(std::filesystem::path path) : path_(std::move(path)) {}
 
@@ -56,7 +31,7 @@ std::string PvdCollection::content() const {
     std::snprintf(buf, sizeof buf, "%.17g", e.time);
     xml += std::string("    <DataSet timestep=\"") + std::string(buf) +
            std::string("\" group=\"\" part=\"") + std::to_string(e.part) + "\" file=\"" +
-           escape(e.file) + "\"/>\n";
+           xml_escape(e.file) + "\"/>\n";
   }
   xml += "  </Collection>\n";
   xml += "</VTKFile>\n";

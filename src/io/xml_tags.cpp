@@ -47,6 +47,30 @@ std::optional<std::string> XmlTag::attribute(std::string_view key) const {
   return std::nullopt;
 }
 
+std::string xml_escape(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (const char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
 int line_of(std::string_view text, std::size_t pos) {
   pos = std::min(pos, text.size());
   return 1 +

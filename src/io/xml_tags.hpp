@@ -32,6 +32,10 @@ struct XmlTag {
 std::optional<XmlTag> next_xml_tag(std::string_view text, std::size_t pos,
                                    const std::string& source);
 
+// `s` with & < > " written as entities: text and double-quoted attribute values of the XML and
+// HTML frazil writes (pvd_collection.hpp, the clogging report).
+std::string xml_escape(std::string_view s);
+
 // The 1-based line of a position, for messages.
 int line_of(std::string_view text, std::size_t pos);
 

@@ -8,33 +8,11 @@
 #include "app/report/report_document.hpp"
 #include "core/error.hpp"
 #include "io/base64.hpp"
+#include "io/xml_tags.hpp"
 
 namespace frazil::app {
 
 namespace {
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string file_bytes(const std::filesystem::path& f) {
   std::ifstream in(f, std::ios::binary);
@@ -50,7 +28,7 @@ std::string report_html(const std::vector<ReportBlock>& blocks, const std::strin
                         const std::filesystem::path& results) {
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  h += "<title>" + escape(title) + "</title>\n";
+  h += "<title>" + io::xml_escape(title) + "</title>\n";
   h += "<style>\n"
        "body { font-family: 'DejaVu Sans', sans-serif; max-width: 1100px; margin: 2em auto;"
        " color: #222; background: #fff; }\n"
@@ -62,22 +40,22 @@ std::string report_html(const std::vector<ReportBlock>& blocks, const std::strin
        "figure { margin: 1em 0; } figure img { max-width: 100%; display: block; }\n"
        "figcaption { font-size: 0.9em; color: #444; }\n"
        "</style>\n</head>\n<body>\n";
-  h += "<h1>" + escape(title) + "</h1>\n";
+  h += "<h1>" + io::xml_escape(title) + "</h1>\n";
   for (const ReportBlock& b : blocks) {
     switch (b.kind) {
       case ReportBlock::Kind::heading:
-        h += "<h2>" + escape(b.text) + "</h2>\n";
+        h += "<h2>" + io::xml_escape(b.text) + "</h2>\n";
         break;
       case ReportBlock::Kind::paragraph:
-        h += "<p>" + escape(b.text) + "</p>\n";
+        h += "<p>" + io::xml_escape(b.text) + "</p>\n";
         break;
       case ReportBlock::Kind::table: {
-        h += "<table id=\"" + escape(b.id) + "\">\n<thead><tr>";
-        for (const std::string& c : b.header) h += "<th>" + escape(c) + "</th>";
+        h += "<table id=\"" + io::xml_escape(b.id) + "\">\n<thead><tr>";
+        for (const std::string& c : b.header) h += "<th>" + io::xml_escape(c) + "</th>";
         h += "</tr></thead>\n<tbody>\n";
         for (const auto& row : b.rows) {
           h += "<tr>";
-          for (const std::string& c : row) h += "<td>" + escape(c) + "</td>";
+          for (const std::string& c : row) h += "<td>" + io::xml_escape(c) + "</td>";
           h += "</tr>\n";
         }
         h += "</tbody>\n</table>\n";
@@ -85,10 +63,10 @@ std::string report_html(const std::vector<ReportBlock>& blocks, const std::strin
       }
       case ReportBlock::Kind::figure: {
         const std::string png = file_bytes(results / b.file);
-        h += "<figure id=\"" + escape(b.id) + "\">\n<img alt=\"" + escape(b.text) +
+        h += "<figure id=\"" + io::xml_escape(b.id) + "\">\n<img alt=\"" + io::xml_escape(b.text) +
              "\" src=\"data:image/png;base64,";
         io::base64_append(std::as_bytes(std::span<const char>(png.data(), png.size())), h);
-        h += "\">\n<figcaption>" + escape(b.text) + "</figcaption>\n</figure>\n";
+        h += "\">\n<figcaption>" + io::xml_escape(b.text) + "</figcaption>\n</figure>\n";
         break;
       }
     }
