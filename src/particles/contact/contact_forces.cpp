@@ -35,14 +35,12 @@ void record_network(const ContactRows& r, std::span<const Real> lambda, std::spa
 
 void particle_contact_forces(const ContactProblem& pb, std::span<const Real> lambda,
                              std::span<Vec3> f) {
-  const Index np = pb.n_particles();
-#pragma omp parallel for schedule(static) if (np > kParallelMin)
-  for (Index p = 0; p < np; ++p) {
+  parallel_for(pb.n_particles(), [&](std::ptrdiff_t p) {
     Vec3 s = Vec3::Zero();
     for (Index k = pb.adj_start[p]; k < pb.adj_start[p + 1]; ++k)
       s += (pb.adj_sign[k] * lambda[pb.adj_row[k]]) * pb.rows.normal[pb.adj_row[k]];
     f[p] = s;
-  }
+  });
 }
 
 void plane_reactions(const ContactRows& r, std::span<const Real> lambda, Index n_planes,

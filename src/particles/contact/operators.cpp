@@ -8,28 +8,24 @@
 namespace frazil::particles::contact {
 
 void velocities(const ContactProblem& pb, std::span<const Real> lambda, std::span<Vec3> v) {
-  const Index np = pb.n_particles();
   const Real dt = pb.dt;
-#pragma omp parallel for schedule(static) if (np > kParallelMin)
-  for (Index p = 0; p < np; ++p) {
+  parallel_for(pb.n_particles(), [&](std::ptrdiff_t p) {
     Vec3 f = Vec3::Zero();
     for (Index k = pb.adj_start[p]; k < pb.adj_start[p + 1]; ++k) {
       const Index c = pb.adj_row[k];
       f += (pb.adj_sign[k] * lambda[c]) * pb.rows.normal[c];
     }
     v[p] = pb.v_hat[p] + (dt * pb.inv_mass[p]) * f;
-  }
+  });
 }
 
 void constraint_values(const ContactProblem& pb, std::span<const Vec3> v, std::span<Real> phi) {
   const ContactRows& r = pb.rows;
-  const Index n = r.size();
   const Real dt = pb.dt;
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (Index c = 0; c < n; ++c) {
+  parallel_for(r.size(), [&](std::ptrdiff_t c) {
     const Vec3 rel = r.j[c] != kInvalidIndex ? Vec3(v[r.j[c]] - v[r.i[c]]) : v[r.i[c]];
     phi[c] = r.target_gap[c] + dt * rel.dot(r.normal[c]);
-  }
+  });
 }
 
 void product(const ContactProblem& pb, std::span<const Real> lambda, std::span<Vec3> v,
@@ -40,27 +36,32 @@ void product(const ContactProblem& pb, std::span<const Real> lambda, std::span<V
 
 Real objective(std::span<const Real> lambda, std::span<const Real> phi, std::span<const Real> b,
                Real* scale) {
-  Real s = 0, a = 0;
-  const auto n = static_cast<std::ptrdiff_t>(lambda.size());
-#pragma omp parallel for reduction(+ : s, a) schedule(static) if (n > kParallelMin)
-  for (std::ptrdiff_t c = 0; c < n; ++c) {
-    const Real t = lambda[c] * (phi[c] + b[c]);
-    s += t;
-    a += std::abs(t);
-  }
-  if (scale != nullptr) *scale = 0.5 * a;
-  return 0.5 * s;
+  struct Sums {
+    Real signed_sum = 0, absolute_sum = 0;
+  };
+  const Sums sums = parallel_reduce(
+      static_cast<std::ptrdiff_t>(lambda.size()), Sums{},
+      [&](std::ptrdiff_t c) {
+        const Real t = lambda[c] * (phi[c] + b[c]);
+        return Sums{t, std::abs(t)};
+      },
+      [](const Sums& x, const Sums& y) {
+        return Sums{x.signed_sum + y.signed_sum, x.absolute_sum + y.absolute_sum};
+      });
+  if (scale != nullptr) *scale = 0.5 * sums.absolute_sum;
+  return 0.5 * sums.signed_sum;
 }
 
 StopMeasure stop_measure(std::span<const Real> lambda, std::span<const Real> phi) {
-  Real viol = 0, act = 0;
-  const auto n = static_cast<std::ptrdiff_t>(lambda.size());
-#pragma omp parallel for reduction(max : viol, act) schedule(static) if (n > kParallelMin)
-  for (std::ptrdiff_t c = 0; c < n; ++c) {
-    viol = std::max(viol, -phi[c]);
-    if (lambda[c] > 0) act = std::max(act, phi[c]);
-  }
-  return {viol, act};
+  return parallel_reduce(
+      static_cast<std::ptrdiff_t>(lambda.size()), StopMeasure{0, 0},
+      [&](std::ptrdiff_t c) {
+        return StopMeasure{-phi[c], lambda[c] > 0 ? phi[c] : Real(0)};
+      },
+      [](const StopMeasure& x, const StopMeasure& y) {
+        return StopMeasure{std::max(x.violation, y.violation),
+                           std::max(x.active_gap, y.active_gap)};
+      });
 }
 
 void record_stop(SolverResult& result, int iterations, const StopMeasure& m, Real tolerance) {
@@ -71,11 +72,9 @@ void record_stop(SolverResult& result, int iterations, const StopMeasure& m, Rea
 }
 
 Real dot(std::span<const Real> a, std::span<const Real> b) {
-  Real s = 0;
-  const auto n = static_cast<std::ptrdiff_t>(a.size());
-#pragma omp parallel for reduction(+ : s) schedule(static) if (n > kParallelMin)
-  for (std::ptrdiff_t c = 0; c < n; ++c) s += a[c] * b[c];
-  return s;
+  return parallel_reduce(
+      static_cast<std::ptrdiff_t>(a.size()), Real(0), [&](std::ptrdiff_t c) { return a[c] * b[c]; },
+      [](Real x, Real y) { return x + y; });
 }
 
 }  // namespace frazil::particles::contact

@@ -54,8 +54,8 @@ SolverResult solve_apgd(const ContactProblem& pb, const SolverOptions& opt, std:
       Real q_new = 0;
       for (int bt = 0; bt < 60; ++bt) {
         const Real t = 1 / L;
-#pragma omp parallel for schedule(static) if (nn > kParallelMin)
-        for (std::ptrdiff_t c = 0; c < nn; ++c) lam_new[c] = std::max(Real(0), y[c] - t * g_y[c]);
+        parallel_for(nn,
+                     [&](std::ptrdiff_t c) { lam_new[c] = std::max(Real(0), y[c] - t * g_y[c]); });
         product(pb, lam_new, vs, g_new);
         ++res.products;
         Real scale = 0;
@@ -81,8 +81,7 @@ SolverResult solve_apgd(const ContactProblem& pb, const SolverOptions& opt, std:
         q_y = q_new;
         theta = 1;
       } else {
-#pragma omp parallel for schedule(static) if (nn > kParallelMin)
-        for (std::ptrdiff_t c = 0; c < nn; ++c) y[c] = lam_new[c] + beta * diff[c];
+        parallel_for(nn, [&](std::ptrdiff_t c) { y[c] = lam_new[c] + beta * diff[c]; });
         product(pb, y, vs, g_y);
         ++res.products;
         q_y = objective(y, g_y, b);

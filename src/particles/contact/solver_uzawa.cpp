@@ -40,9 +40,8 @@ SolverResult solve_uzawa(const ContactProblem& pb, const SolverOptions& opt, std
   while (!m.converged(opt.tolerance) && k < max_it) {
     ++k;
     const auto nn = static_cast<std::ptrdiff_t>(n);
-#pragma omp parallel for schedule(static) if (nn > kParallelMin)
-    for (std::ptrdiff_t c = 0; c < nn; ++c)
-      lam_new[c] = std::max(Real(0), lambda[c] - rho * phi[c]);
+    parallel_for(
+        nn, [&](std::ptrdiff_t c) { lam_new[c] = std::max(Real(0), lambda[c] - rho * phi[c]); });
     product(pb, lam_new, v_new, phi_new);
     ++res.products;
     Real scale = 0;

@@ -20,20 +20,16 @@ void MultiplierCache::restore(std::vector<Entry> entries) {
 }
 
 Index MultiplierCache::lookup(std::span<const std::uint64_t> keys, std::span<Real> lambda) const {
-  Index found = 0;
-  const auto n = static_cast<std::ptrdiff_t>(keys.size());
-#pragma omp parallel for reduction(+ : found) schedule(static) if (n > kParallelMin)
-  for (std::ptrdiff_t c = 0; c < n; ++c) {
-    auto it = std::lower_bound(entries_.begin(), entries_.end(), keys[c],
-                               [](const auto& e, std::uint64_t k) { return e.first < k; });
-    if (it != entries_.end() && it->first == keys[c]) {
-      lambda[c] = it->second;
-      ++found;
-    } else {
-      lambda[c] = 0;
-    }
-  }
-  return found;
+  return parallel_reduce(
+      static_cast<std::ptrdiff_t>(keys.size()), Index(0),
+      [&](std::ptrdiff_t c) {
+        auto it = std::lower_bound(entries_.begin(), entries_.end(), keys[c],
+                                   [](const auto& e, std::uint64_t k) { return e.first < k; });
+        const bool hit = it != entries_.end() && it->first == keys[c];
+        lambda[c] = hit ? it->second : 0;
+        return Index(hit ? 1 : 0);
+      },
+      [](Index x, Index y) { return x + y; });
 }
 
 }  // namespace frazil::particles::contact
