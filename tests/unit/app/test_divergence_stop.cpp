@@ -124,8 +124,8 @@ TEST(DivergenceStop, TheFilterCaseWritesTheLastGoodStateWhenItsFluidDiverges) {
   const testing::CliResult r = testing::run_in_process(
       testing::tiny_filter_run(
           results, 60,
-          {"time.dt=1000", "fluid.inlet_velocity=1000", "fluid.relax_velocity=1.0",
-           "fluid.relax_pressure=1.0", "fluid.max_outer_iterations=3",
+          {"time.dt=1000", "fluid.inlet_velocity=1000", "fluid.algorithm=\"simple\"",
+           "fluid.relax_velocity=1.0", "fluid.relax_pressure=1.0", "fluid.max_outer_iterations=3",
            "injection.concentration_ppm=1e-6", "coupling.stall_steps=0", "output.figures=false",
            "output.every_steps=10"}),
       default_runners());
@@ -153,9 +153,9 @@ TEST(DivergenceStop, ACoupledRunOnAnyMeshWritesTheLastGoodStateWhenItsFluidDiver
   for (const char* set :
        {"mesh.length=0.02", "mesh.height=0.01", "mesh.filter_x=0.01", "mesh.nx=20", "mesh.ny=10",
         "time.steps=60", "time.dt=1000", "boundary.inlet.velocity=[1000.0, 0.0, 0.0]",
-        "fluid.relax_velocity=1.0", "fluid.relax_pressure=1.0", "fluid.max_outer_iterations=3",
-        "injector.ice.concentration_ppm=1e-6", "coupling.stall_steps=0", "output.figures=false",
-        "output.every_steps=10"}) {
+        "fluid.algorithm=\"simple\"", "fluid.relax_velocity=1.0", "fluid.relax_pressure=1.0",
+        "fluid.max_outer_iterations=3", "injector.ice.concentration_ppm=1e-6",
+        "coupling.stall_steps=0", "output.figures=false", "output.every_steps=10"}) {
     args.push_back("--set");
     args.push_back(set);
   }
@@ -180,8 +180,9 @@ TEST(DivergenceStop, TheFilterCaseNamesAParticleLostThroughAWall) {
   const testing::CliResult r = testing::run_in_process(
       testing::tiny_filter_run(
           results, 30,
-          {"time.dt=10", "fluid.inlet_velocity=200", "fluid.relax_velocity=1.0",
-           "fluid.relax_pressure=1.0", "fluid.max_outer_iterations=3", "output.figures=false"}),
+          {"time.dt=10", "fluid.inlet_velocity=200", "fluid.algorithm=\"simple\"",
+           "fluid.relax_velocity=1.0", "fluid.relax_pressure=1.0", "fluid.max_outer_iterations=3",
+           "output.figures=false"}),
       default_runners());
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const long failed = number_after(r.err, "coupling: step ");

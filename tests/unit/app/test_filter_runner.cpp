@@ -223,9 +223,9 @@ TEST_F(FilterRunner, LogNormalRadiusKeysReachTheInjector) {
 TEST_F(FilterRunner, StalledRunStopsNamingTheQuantityAndKeepsTheSeries) {
   // One outer iteration per step and a tolerance no step can meet: every step ends SIMPLE at
   // its cap with residuals far above 10 x 1e-12, so the third stalled step stops the run.
-  const std::vector<std::string> forced{"fluid.max_outer_iterations=1",
-                                        "fluid.outer_tolerance=1e-12", "output.vtk=false",
-                                        "output.figures=false"};
+  const std::vector<std::string> forced{
+      "fluid.algorithm=\"simple\"", "fluid.max_outer_iterations=1", "fluid.outer_tolerance=1e-12",
+      "output.vtk=false", "output.figures=false"};
   auto extra = forced;
   extra.push_back("coupling.stall_steps=3");
   auto r = run_in_process(tiny_run(out_, 10, extra), default_runners());
