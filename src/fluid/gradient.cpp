@@ -72,8 +72,12 @@ bool quadratic_coefficients(const std::vector<Vec3>& r, int dim, Real h, std::ve
   Eigen::ColPivHouseholderQR<MatX> qr(a);
   qr.setThreshold(1e-10);
   if (qr.rank() < nu) return false;
-  // Pseudo-inverse rows of the gradient unknowns: x = (A^T A)^-1 A^T b.
-  const MatX pinv = qr.solve(MatX::Identity(m, m));
+  // Pseudo-inverse x = P R^-1 Q1^T b, Q1 the first nu columns of Q: O(m nu^2), where solving for
+  // the m x m identity cost O(m^2 nu) and dominated the set-up of tetrahedral meshes.
+  const MatX q1 = qr.householderQ() * MatX::Identity(m, nu);
+  const MatX r_inv_q1t =
+      qr.matrixR().topLeftCorner(nu, nu).triangularView<Eigen::Upper>().solve(q1.transpose());
+  const MatX pinv = qr.colsPermutation() * r_inv_q1t;
   coeff.assign(r.size(), Vec3::Zero());
   for (Eigen::Index j = 0; j < m; ++j) {
     const Real sw = 1.0 / r[static_cast<std::size_t>(j)].norm() * h;
@@ -110,9 +114,21 @@ LeastSquaresGradient::LeastSquaresGradient(const mesh::Mesh& mesh,
       }
     }
   };
-  auto unique = [](std::vector<Index>& v) {
+  // Sorted, without repeats. The two-ring lists of tetrahedra hold thousands of entries for a
+  // few hundred cells: marking drops the repeats before the sort.
+  std::vector<unsigned char> seen(static_cast<std::size_t>(std::max<Index>(nc, mesh.n_faces())), 0);
+  auto unique = [&seen](std::vector<Index>& v) {
+    std::size_t kept = 0;
+    for (const Index x : v) {
+      auto& s = seen[static_cast<std::size_t>(x)];
+      if (s == 0) {
+        s = 1;
+        v[kept++] = x;
+      }
+    }
+    v.resize(kept);
+    for (const Index x : v) seen[static_cast<std::size_t>(x)] = 0;
     std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
   };
   auto add_dirichlet_faces = [&](Index c, std::vector<Index>& faces) {
     for (const Index f : mesh.cell_faces(c)) {
