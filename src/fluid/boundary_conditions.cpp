@@ -186,6 +186,25 @@ BoundaryFaceData evaluate_boundary(const mesh::Mesh& mesh, const BoundaryConditi
   return d;
 }
 
+Real boundary_velocity_scale(const BoundaryFaceData& b, Real density) {
+  Real speed = 0, p_low = 0, p_high = 0;
+  bool any_pressure = false;
+  auto add_pressure = [&](Real p) {
+    p_low = any_pressure ? std::min(p_low, p) : p;
+    p_high = any_pressure ? std::max(p_high, p) : p;
+    any_pressure = true;
+  };
+  for (std::size_t k = 0; k < b.velocity_kind.size(); ++k) {
+    if (b.velocity_kind[k] == FaceVelocityBc::dirichlet)
+      speed = std::max(speed, b.velocity[k].norm());
+    if (b.pressure_fixed[k] != 0) add_pressure(b.pressure[k]);
+    if (k < b.total_pressure_face.size() && b.total_pressure_face[k] != 0)
+      add_pressure(b.total_pressure[k]);
+  }
+  if (p_high > p_low) speed = std::max(speed, std::sqrt(2 * (p_high - p_low) / density));
+  return speed;
+}
+
 void require_zero_net_flux_if_closed(const mesh::Mesh& mesh, const BoundaryFaceData& boundary,
                                      Real t) {
   const Index ni = mesh.n_internal_faces();

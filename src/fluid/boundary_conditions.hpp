@@ -104,6 +104,11 @@ struct BoundaryFaceData {
 
 BoundaryFaceData evaluate_boundary(const mesh::Mesh& mesh, const BoundaryConditions& bcs, Real t);
 
+// The speed the boundary conditions impose or allow: the largest Dirichlet velocity and
+// sqrt(2 dp / rho), dp the spread of the fixed static and total pressures. 0 when nothing drives
+// the flow from the boundary (walls at rest only).
+Real boundary_velocity_scale(const BoundaryFaceData& boundary, Real density);
+
 // A closed domain (no face with a fixed pressure) admits an incompressible flow only if the
 // Dirichlet velocities carry no net volume flux: sum_b u_b . S_b = 0. Throws InputError, naming
 // the net flux, the inflow and t, when |net| > 1e-8 x the sum of |u_b . S_b| (else the p' system

@@ -34,6 +34,8 @@ void validate(const FluidParams& p) {
   require(p.non_orthogonal_correctors >= -1, "non_orthogonal_correctors",
           p.non_orthogonal_correctors, "[0, inf) (or -1: auto)");
   require(p.divergence_factor > 1.0, "divergence_factor", p.divergence_factor, "(1, inf)");
+  require(p.divergence_speed_factor > 1.0, "divergence_speed_factor", p.divergence_speed_factor,
+          "(1, inf)");
   if (p.algorithm != "simple" && p.algorithm != "simplec" && p.algorithm != "piso") {
     throw InputError("fluid.algorithm = '" + p.algorithm + "' (valid: simple, simplec, piso)");
   }

@@ -64,8 +64,11 @@ struct FluidParams {
   // enough (method.md §2.4, "Non-orthogonal correctors").
   int non_orthogonal_correctors = -1;
   // Stop the run (frazil::RunError) when a residual exceeds divergence_factor times its first
-  // value, or a field becomes NaN/Inf.
+  // value, a field becomes NaN/Inf, or a cell's speed exceeds divergence_speed_factor times the
+  // boundary conditions' velocity scale (boundary_velocity_scale; the residuals are normalised,
+  // so a solution can grow without bound while they stay O(1)).
   Real divergence_factor = 1e6;
+  Real divergence_speed_factor = 1e3;
 
   // --- linear solvers (method.md §2.7) -------------------------------------------------------
   // method: momentum bicgstab_ilut (default) | bicgstab_amg; pressure cg_ic (default) | cg_amg.

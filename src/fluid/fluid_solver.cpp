@@ -546,8 +546,11 @@ void FluidSolver::check_divergence(const IterationReport& it, long step, int out
     fail(fmt::format("residual {:.4g} is more than {:g} times its first value {:.4g}", r,
                      params_.divergence_factor, first_residual_));
   }
-  // The first non-finite value, named by its field and cell.
+  // The first non-finite value, named by its field and cell; else the fastest cell against the
+  // boundary conditions' speed.
   static constexpr const char* kVelocity[] = {"ux", "uy", "uz"};
+  Real fastest = 0;
+  Index fastest_cell = 0;
   for (Index c = 0; c < mesh_->n_cells(); ++c) {
     const char* field = nullptr;
     Real value = state_.p[c];
@@ -561,6 +564,21 @@ void FluidSolver::check_divergence(const IterationReport& it, long step, int out
       fail(fmt::format("{} = {} at cell {}, centroid ({:.6g}, {:.6g}, {:.6g}) m", field, value, c,
                        x[0], x[1], x[2]));
     }
+    Real speed2 = 0;
+    for (int d = 0; d < dim; ++d) speed2 += state_.u[d][c] * state_.u[d][c];
+    if (speed2 > fastest) {
+      fastest = speed2;
+      fastest_cell = c;
+    }
+  }
+  fastest = std::sqrt(fastest);
+  const Real scale = boundary_velocity_scale(state_.boundary, params_.density);
+  if (scale > 0 && fastest > params_.divergence_speed_factor * scale) {
+    const Vec3& x = mesh_->cell_centroid(fastest_cell);
+    fail(fmt::format(
+        "speed {:.4g} m/s at cell {}, centroid ({:.6g}, {:.6g}, {:.6g}) m, is more "
+        "than {:g} times the speed the boundary conditions set, {:.4g} m/s",
+        fastest, fastest_cell, x[0], x[1], x[2], params_.divergence_speed_factor, scale));
   }
 }
 

@@ -23,6 +23,13 @@ void declare_fluid(config::Schema& schema) {
       .positive()
       .default_value(1e-5)
       .doc("Outer iterations stop when every normalised residual is below this.");
+  s.real("divergence_speed_factor", "-")
+      .greater_than(1.0)
+      .default_value(1e3)
+      .doc(
+          "The run stops as diverged when a cell's speed exceeds this factor times the speed the "
+          "boundary conditions set (the largest boundary velocity, and sqrt(2 dp / rho) over the "
+          "fixed pressures); not checked when only walls at rest bound the fluid.");
   s.real("relax_velocity", "-")
       .greater_than(0.0)
       .max(1.0)

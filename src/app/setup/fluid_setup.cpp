@@ -30,6 +30,7 @@ void apply_fluid_keys(const config::ResolvedConfig& cfg, fluid::FluidParams& p) 
   p.order = static_cast<int>(cfg.get_int("fluid.order"));
   p.max_outer_iterations = static_cast<int>(cfg.get_int("fluid.max_outer_iterations"));
   p.outer_tolerance = cfg.get_real("fluid.outer_tolerance");
+  p.divergence_speed_factor = cfg.get_real("fluid.divergence_speed_factor");
   p.relax_velocity = cfg.get_real("fluid.relax_velocity");
   p.relax_pressure = cfg.get_real("fluid.relax_pressure");
   p.non_orthogonal_correctors = static_cast<int>(cfg.get_int("fluid.non_orthogonal_correctors"));

@@ -1,9 +1,10 @@
 // A diverging run stops with the last good state written (src/app/runners/fluid.cpp): a lid-driven
 // cavity driven far beyond what SIMPLE without under-relaxation and three outer iterations can
-// follow (lid 100 m/s, dt 10 s on 16 x 16 cells) goes non-finite in its fourth step. The run exits
-// with code 1 and a message naming the step, the field, the cell and where it is; the state after
-// the third step is a checkpoint that reads back and a fields.pvd entry; series.csv has the three
-// good steps.
+// follow (lid 100 m/s, dt 10 s on 16 x 16 cells) reaches 2.5e7 m/s in its second step, with its
+// normalised residuals still O(0.1) (it went non-finite in the fourth step). The run exits with
+// code 1 and a message naming the step, the speed against the lid's, the cell and where it is; the
+// state after the first step is a checkpoint that reads back and a fields.pvd entry; series.csv
+// has the good step.
 // The built-in filter case (src/app/runners/filter.cpp) does the same: pushed far beyond what its
 // SIMPLE can follow (inlet 1000 m/s, dt 1000 s, three outer iterations without relaxation, the
 // stall check off), its fluid goes non-finite; with time steps 10 000 times its own (10 s) its
@@ -71,20 +72,23 @@ TEST(DivergenceStop, WritesTheLastGoodStateAndNamesWhereItFailed) {
       {"run", (dir / "case.toml").string(), "--out", results.string()}, default_runners());
 
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.err.find("diverged at step 4"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("diverged at step 2"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("at cell "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("centroid ("), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("the last good state, after step 3 (t = 30 s)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("is more than 1000 times the speed the boundary conditions set, 100 m/s"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("the last good state, after step 1 (t = 10 s)"), std::string::npos) << r.err;
 
-  const fs::path checkpoint = io::checkpoint_path(results, 3);
+  const fs::path checkpoint = io::checkpoint_path(results, 1);
   ASSERT_TRUE(fs::exists(checkpoint)) << r.err;
   const io::CheckpointFile good = io::CheckpointFile::read(checkpoint);
-  EXPECT_EQ(good.integers("run.progress").front(), 3);
+  EXPECT_EQ(good.integers("run.progress").front(), 1);
   for (Real p : good.reals("fluid.p")) EXPECT_TRUE(std::isfinite(p));
 
-  EXPECT_EQ(testing::lines_of(results / "series.csv"), 4u);  // header and steps 1-3
+  EXPECT_EQ(testing::lines_of(results / "series.csv"), 2u);  // header and step 1
   const std::string pvd = testing::slurp(results / "fields.pvd");
-  EXPECT_NE(pvd.find("timestep=\"30\""), std::string::npos) << pvd;
+  EXPECT_NE(pvd.find("timestep=\"10\""), std::string::npos) << pvd;
   fs::remove_all(dir);
 }
 
@@ -143,7 +147,9 @@ TEST(DivergenceStop, TheFilterCaseWritesTheLastGoodStateWhenItsFluidDiverges) {
 }
 
 // The same channel given through named patches (cases/filter2d/case_any_mesh.toml, the coupled
-// runner on any mesh, src/app/runners/coupled.cpp), pushed as far.
+// runner on any mesh, src/app/runners/coupled.cpp), pushed less far (inlet 100 m/s, dt 1 s, the
+// default relaxation, three outer iterations): a few steps on, a cell is more than 1000 times
+// faster than the inlet, a divergence though every value is finite.
 TEST(DivergenceStop, ACoupledRunOnAnyMeshWritesTheLastGoodStateWhenItsFluidDiverges) {
   const fs::path results = fs::temp_directory_path() / "frazil_divergence_stop_any_mesh";
   fs::remove_all(results);
@@ -152,10 +158,10 @@ TEST(DivergenceStop, ACoupledRunOnAnyMeshWritesTheLastGoodStateWhenItsFluidDiver
       results.string()};
   for (const char* set :
        {"mesh.length=0.02", "mesh.height=0.01", "mesh.filter_x=0.01", "mesh.nx=20", "mesh.ny=10",
-        "time.steps=60", "time.dt=1000", "boundary.inlet.velocity=[1000.0, 0.0, 0.0]",
-        "fluid.algorithm=\"simple\"", "fluid.relax_velocity=1.0", "fluid.relax_pressure=1.0",
-        "fluid.max_outer_iterations=3", "injector.ice.concentration_ppm=1e-6",
-        "coupling.stall_steps=0", "output.figures=false", "output.every_steps=10"}) {
+        "time.steps=60", "time.dt=1", "boundary.inlet.velocity=[100.0, 0.0, 0.0]",
+        "fluid.algorithm=\"simple\"", "fluid.max_outer_iterations=3",
+        "injector.ice.concentration_ppm=1e-6", "coupling.stall_steps=0", "output.figures=false",
+        "output.every_steps=1"}) {
     args.push_back("--set");
     args.push_back(set);
   }
@@ -163,24 +169,27 @@ TEST(DivergenceStop, ACoupledRunOnAnyMeshWritesTheLastGoodStateWhenItsFluidDiver
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const long failed = number_after(r.err, "fluid: diverged at step ");
   ASSERT_GT(failed, 1) << r.err;
+  EXPECT_NE(r.err.find("is more than 1000 times the speed the boundary conditions set, 100 m/s"),
+            std::string::npos)
+      << r.err;
   const std::string good = fmt::format("the last good state, after step {} (t = {:.6g} s)",
-                                       failed - 1, 1000.0 * static_cast<double>(failed - 1));
+                                       failed - 1, static_cast<double>(failed - 1));
   EXPECT_NE(r.err.find(good), std::string::npos) << r.err;
-  expect_last_good_state(results, failed - 1, 1000.0);
+  expect_last_good_state(results, failed - 1, 1.0);
   fs::remove_all(results);
 }
 
-// Steps of 10 s at a 200 m/s inflow carry a particle through a wall within a sub-step after the
+// Steps of 10 s at a 100 m/s inflow carry a particle through a wall within a sub-step after the
 // first step (which the last good state needs). The speed is a setting of the flow's dynamics,
-// not a threshold: with the balanced cell velocities of 1c0556f, 100 m/s lost none in 30 steps,
-// 150 and 200 lose one at step 2, 250 and 300 at step 1.
+// not a threshold: on 2026-12-25 (the fluid's speed check in place) 100 m/s lost one at step 2,
+// 250 and 300 at step 1, while 150 and 200 stopped first on the fluid's speed.
 TEST(DivergenceStop, TheFilterCaseNamesAParticleLostThroughAWall) {
   const fs::path results = fs::temp_directory_path() / "frazil_divergence_stop_lost";
   fs::remove_all(results);
   const testing::CliResult r = testing::run_in_process(
       testing::tiny_filter_run(
           results, 30,
-          {"time.dt=10", "fluid.inlet_velocity=200", "fluid.algorithm=\"simple\"",
+          {"time.dt=10", "fluid.inlet_velocity=100", "fluid.algorithm=\"simple\"",
            "fluid.relax_velocity=1.0", "fluid.relax_pressure=1.0", "fluid.max_outer_iterations=3",
            "output.figures=false"}),
       default_runners());

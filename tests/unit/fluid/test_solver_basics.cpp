@@ -134,5 +134,43 @@ TEST(FluidSolver, FlowStartingFromRestIsNotTakenForDivergence) {
   EXPECT_TRUE(std::isfinite(largest));
 }
 
+// The boundary conditions' speed: the largest Dirichlet velocity, and sqrt(2 dp / rho) over the
+// fixed pressures. Inlet 0.5 m/s, outlet p = 0; then a pressure inlet at 200 Pa (rho = 1):
+// sqrt(400) = 20 m/s; walls alone at rest: 0 (nothing to compare with).
+TEST(FluidSolver, BoundaryVelocityScaleIsTheFastestTheBoundariesSet) {
+  const mesh::Mesh m = channel();
+  EXPECT_DOUBLE_EQ(boundary_velocity_scale(evaluate_boundary(m, plug_bcs(m), 0), 1.0), 0.5);
+  BoundaryConditions driven(m);
+  driven.set("inlet", PatchBc::pressure_inlet(200.0));
+  driven.set("outlet", PatchBc::pressure_outlet(0.0));
+  driven.set("bottom", PatchBc::no_slip_wall());
+  driven.set("top", PatchBc::no_slip_wall());
+  EXPECT_DOUBLE_EQ(boundary_velocity_scale(evaluate_boundary(m, driven, 0), 1.0), 20.0);
+  BoundaryConditions walls(m);
+  for (const char* patch : {"inlet", "outlet", "bottom", "top"})
+    walls.set(patch, PatchBc::no_slip_wall());
+  EXPECT_EQ(boundary_velocity_scale(evaluate_boundary(m, walls, 0), 1.0), 0.0);
+}
+
+// A field far faster than anything the boundaries set stops the run though it is finite: a source
+// of 1e12 m/s^2 in a channel fed at 0.5 m/s.
+TEST(FluidSolver, ASpeedFarAboveTheBoundariesStopsTheRun) {
+  const mesh::Mesh m = channel();
+  FluidParams p;
+  p.density = 1.0;
+  FluidSolver s(m, p, plug_bcs(m));
+  VectorField src(m.n_cells());
+  for (Index c = 0; c < m.n_cells(); ++c) src[1][c] = m.cell_centroid(c).x() > 0.5 ? 1e12 : -1e12;
+  s.set_momentum_source(src, std::vector<Real>(static_cast<std::size_t>(m.n_cells()), 0.0));
+  try {
+    s.step(0.01);
+    ADD_FAILURE() << "no error";
+  } catch (const RunError& e) {
+    EXPECT_NE(std::string(e.what()).find("times the speed the boundary conditions set, 0.5 m/s"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace frazil::fluid
