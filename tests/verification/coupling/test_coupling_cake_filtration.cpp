@@ -24,7 +24,7 @@
 //      within 10 %. Why 10 %: the closure's drag is Ergun's per particle, each with its own
 //      diameter, on the cells' unsmoothed divided-volume alpha (about 6 particles per 1 mm
 //      cell); on such a field the frozen-bed test (test_coupling_ergun.cpp, docs/validation/
-//      coupling.md §4) found the flow 2.6 % (inertial) to 8 % (creeping) off Ergun; the
+//      coupling.md §4) found the gradient 2.6 % (inertial) to 8 % (creeping) below Ergun; the
 //      per-particle diameters make the cake's viscous resistance that of 2 sqrt(<r^2>) rather
 //      than d_32, 3 % smaller for these radii, so 6 % more viscous drag; and Ergun's gradient
 //      moves by about 10 % for 1 % of phi (d ln G / d ln phi ~ 11 here), so phi must be known
@@ -310,7 +310,7 @@ TEST_F(CakeFiltration, PressureDropIsLinearInTheMassWithErgunsSlope) {
 
 // Ruth's law strictly: the resistance per mass of the cake does not change as it grows, so the
 // slopes of the two halves of the covered range agree within 5 %. Fails (docs/validation/
-// coupling.md "Cake filtration"): the second half's slope is 8 % (this seed) to 32 % (seeds 1
+// coupling.md "Cake filtration"): the second half's slope is 8 % (this seed), 11 to 32 % (seeds 1
 // to 3, FRAZIL_CAKE_SEED) above the first's, while the layers' area fractions measured from
 // the particles' positions agree within 0.8 % (Ergun's slope for them within 8 %, and in either
 // direction). Printed: each half's slope against Ergun for the area fraction of the layers it
