@@ -1,5 +1,5 @@
 // .vtp writers (see vtk_polydata.hpp): <Verts> with one vertex per point for point sets,
-// <Lines> with two-point cells for line sets.
+// <Lines> with two-point cells for line sets, <Polys> for polygon sets.
 
 #include "io/vtk_polydata.hpp"
 
@@ -14,11 +14,12 @@ namespace frazil::io {
 
 namespace {
 
-enum class Topology { verts, lines };
+enum class Topology { verts, lines, polys };
 
 std::string polydata(std::span<const Vec3> points, Topology topology,
                      std::span<const Index> endpoints, const FieldSet& cell_data,
-                     const FieldSet& point_data, const VtkOptions& options) {
+                     const FieldSet& point_data, const VtkOptions& options,
+                     std::span<const Index> polygon_offsets = {}) {
   const std::size_t np = points.size();
   std::vector<double> xyz(3 * np);
   for (std::size_t p = 0; p < np; ++p) {
@@ -32,6 +33,22 @@ std::string polydata(std::span<const Vec3> points, Topology topology,
     for (std::size_t p = 0; p < np; ++p) {
       connectivity[p] = static_cast<std::int64_t>(p);
       offsets[p] = static_cast<std::int64_t>(p + 1);
+    }
+  } else if (topology == Topology::polys) {
+    connectivity.assign(endpoints.begin(), endpoints.end());
+    Index previous = 0;
+    for (const Index end : polygon_offsets) {
+      if (end < previous + 3 || static_cast<std::size_t>(end) > endpoints.size()) {
+        throw RunError("VTK output: polygon offsets must grow by 3 or more up to " +
+                       std::to_string(endpoints.size()) + ", got " + std::to_string(end) +
+                       " after " + std::to_string(previous));
+      }
+      previous = end;
+      offsets.push_back(end);
+    }
+    if (static_cast<std::size_t>(previous) != endpoints.size()) {
+      throw RunError("VTK output: polygon offsets end at " + std::to_string(previous) +
+                     ", not at " + std::to_string(endpoints.size()));
     }
   } else {
     if (endpoints.size() % 2 != 0) {
@@ -50,8 +67,16 @@ std::string polydata(std::span<const Vec3> points, Topology topology,
       offsets[k] = static_cast<std::int64_t>(2 * k + 2);
     }
   }
+  for (const std::int64_t p : connectivity) {
+    if (p < 0 || static_cast<std::size_t>(p) >= np) {
+      throw RunError("VTK output: cell point " + std::to_string(p) + " outside [0, " +
+                     std::to_string(np) + ")");
+    }
+  }
   const std::size_t n_cells = offsets.size();
-  const char* section = topology == Topology::verts ? "Verts" : "Lines";
+  const char* section = topology == Topology::verts   ? "Verts"
+                        : topology == Topology::lines ? "Lines"
+                                                      : "Polys";
 
   detail::XmlDataWriter data(options.encoding);
   std::string xml;
@@ -65,7 +90,8 @@ std::string polydata(std::span<const Vec3> points, Topology topology,
          std::to_string(topology == Topology::verts ? n_cells : 0) +
          std::string("\" NumberOfLines=\"") +
          std::to_string(topology == Topology::lines ? n_cells : 0) +
-         "\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
+         "\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
+         std::to_string(topology == Topology::polys ? n_cells : 0) + "\">\n";
   xml += "      <Points>\n";
   data.array<double>(xml, 8, "Points", xyz, 3);
   xml += "      </Points>\n";
@@ -112,6 +138,20 @@ void write_vtp_lines(const std::filesystem::path& path, std::span<const Vec3> po
                      std::span<const Index> endpoints, const FieldSet& cell_data,
                      const FieldSet& point_data, const VtkOptions& options) {
   write_file_atomically(path, vtp_lines_content(points, endpoints, cell_data, point_data, options));
+}
+
+std::string vtp_polygons_content(std::span<const Vec3> points, std::span<const Index> connectivity,
+                                 std::span<const Index> offsets, const FieldSet& cell_data,
+                                 const FieldSet& point_data, const VtkOptions& options) {
+  return polydata(points, Topology::polys, connectivity, cell_data, point_data, options, offsets);
+}
+
+void write_vtp_polygons(const std::filesystem::path& path, std::span<const Vec3> points,
+                        std::span<const Index> connectivity, std::span<const Index> offsets,
+                        const FieldSet& cell_data, const FieldSet& point_data,
+                        const VtkOptions& options) {
+  write_file_atomically(
+      path, vtp_polygons_content(points, connectivity, offsets, cell_data, point_data, options));
 }
 
 }  // namespace frazil::io

@@ -1,8 +1,9 @@
 #pragma once
 // VTK XML PolyData (.vtp) output for particles (points with point data, one vertex cell each)
-// and for line sets such as the contact force network (line cells with cell data, e.g.
-// "force"). Plain arrays in, so particles and coupling can write without depending on each
-// other. Files are written atomically (io/atomic_file.hpp).
+// for line sets such as the contact force network (line cells with cell data, e.g.
+// "force") and for polygon sets such as the faces of a zone. Plain arrays in, so particles and
+// coupling can write without depending on each other. Files are written atomically
+// (io/atomic_file.hpp).
 
 #include <filesystem>
 #include <span>
@@ -26,5 +27,16 @@ void write_vtp_lines(const std::filesystem::path& path, std::span<const Vec3> po
 std::string vtp_lines_content(std::span<const Vec3> points, std::span<const Index> endpoints,
                               const FieldSet& cell_data, const FieldSet& point_data,
                               const VtkOptions& options);
+
+// Polygon cells (e.g. the faces of a filter zone): polygon c has the points
+// points[connectivity[k]] for k in [offsets[c - 1], offsets[c]) (offsets[-1] = 0; VTK's own
+// layout), at least 3 each; cell_data has one value per polygon.
+void write_vtp_polygons(const std::filesystem::path& path, std::span<const Vec3> points,
+                        std::span<const Index> connectivity, std::span<const Index> offsets,
+                        const FieldSet& cell_data = {}, const FieldSet& point_data = {},
+                        const VtkOptions& options = {});
+std::string vtp_polygons_content(std::span<const Vec3> points, std::span<const Index> connectivity,
+                                 std::span<const Index> offsets, const FieldSet& cell_data,
+                                 const FieldSet& point_data, const VtkOptions& options);
 
 }  // namespace frazil::io
