@@ -25,6 +25,7 @@ add_library(frazil_app_lib
   runners/fluid_checkpoint.cpp
   runners/last_good_state.cpp
   runners/snapshot_output.cpp
+  runners/deposit_map_output.cpp
   runners/monitor_recorder.cpp
   setup/case_expressions.cpp
   setup/mesh_setup.cpp

@@ -13,6 +13,8 @@
 //       n/n_s directions, rotated by the golden angle from shell to shell.
 // Weights sum to 1 exactly (fractions of the particle measure).
 
+#include <algorithm>
+#include <span>
 #include <vector>
 
 #include "core/types.hpp"
@@ -28,6 +30,15 @@ inline Real particle_measure(Real r, int dim) {
 // Force per unit depth factor: 3/(4r) in 2D, 1 in 3D.
 inline Real depth_factor(Real r, int dim) {
   return dim == 2 ? 3 / (4 * r) : Real(1);
+}
+
+// The size class of radius r over increasing edges e_0 < ... < e_n: the k with e_k <= r <
+// e_k+1, the last class closed (r = e_n is in it); -1 outside [e_0, e_n] or without 2 edges.
+inline Index size_class(std::span<const Real> edges, Real r) {
+  if (edges.size() < 2 || r < edges.front() || r > edges.back()) return -1;
+  const auto up = std::upper_bound(edges.begin(), edges.end(), r);  // first edge > r
+  return std::min<Index>(static_cast<Index>(up - edges.begin()) - 1,
+                         static_cast<Index>(edges.size()) - 2);
 }
 
 // Offsets of the quadrature points for a unit radius (z = 0 in 2D); weights are 1/n each.

@@ -149,7 +149,7 @@ ZoneDepositStats ZoneDeposit::measure(const particles::ParticleStore& store,
   std::vector<Index> slot_of(static_cast<std::size_t>(n), kInvalidIndex);
   s.face_thickness.assign(faces_.size(), 0);
   std::vector<char> cell_seen(static_cast<std::size_t>(mesh.n_cells()), 0);
-  std::vector<Real> deposit_radius;
+  std::vector<Real> deposit_radius, deposit_mass;
   Real vol = 0, alpha_vol = 0, eps_vol = 0, measure_sum = 0;
   bool common_eps = true;
   Real eps_first = 0;
@@ -164,7 +164,8 @@ ZoneDepositStats ZoneDeposit::measure(const particles::ParticleStore& store,
     const Vec3 d = x[p] - mesh.face_centroid(faces_[k]);
     s.face_thickness[k] = std::max(s.face_thickness[k], d.dot(normal_up_[k]) + rad[p]);
     const Real v_p = particle_measure(rad[p], dim);
-    s.captured_mass += (1 - eps[p]) * params_.ice_density * v_p;
+    deposit_mass.push_back((1 - eps[p]) * params_.ice_density * v_p);
+    s.captured_mass += deposit_mass.back();
     eps_vol += eps[p] * v_p;
     measure_sum += v_p;
     const Index h = host[p];
@@ -202,11 +203,12 @@ ZoneDepositStats ZoneDeposit::measure(const particles::ParticleStore& store,
     dp_area += (pressure[cell_up_[k]] - pressure[cell_down_[k]]) * mesh.face_area(faces_[k]);
   s.pressure_difference = dp_area / zone_area_;
 
-  bin_radii(deposit_radius, s);
+  bin_radii(deposit_radius, deposit_mass, s);
   return s;
 }
 
-void ZoneDeposit::bin_radii(std::span<const Real> radius, ZoneDepositStats& s) const {
+void ZoneDeposit::bin_radii(std::span<const Real> radius, std::span<const Real> mass,
+                            ZoneDepositStats& s) const {
   if (!params_.radius_bin_edges.empty()) {
     s.radius_bin_edges = params_.radius_bin_edges;
   } else if (!radius.empty()) {
@@ -219,11 +221,12 @@ void ZoneDeposit::bin_radii(std::span<const Real> radius, ZoneDepositStats& s) c
   const auto& e = s.radius_bin_edges;
   if (e.size() < 2) return;
   s.radius_bin_counts.assign(e.size() - 1, 0);
-  for (const Real r : radius) {
-    if (r < e.front() || r > e.back()) continue;
-    const auto up = std::upper_bound(e.begin(), e.end(), r);  // first edge > r
-    const auto bin = std::min<std::ptrdiff_t>(up - e.begin() - 1, std::ssize(e) - 2);
+  s.radius_bin_mass.assign(e.size() - 1, 0.0);
+  for (std::size_t p = 0; p < radius.size(); ++p) {
+    const Index bin = size_class(e, radius[p]);
+    if (bin < 0) continue;
     ++s.radius_bin_counts[static_cast<std::size_t>(bin)];
+    s.radius_bin_mass[static_cast<std::size_t>(bin)] += mass[p];
   }
 }
 

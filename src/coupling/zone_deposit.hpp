@@ -41,7 +41,8 @@
 //                        bin closed; by default n_radius_bins equal bins from the smallest to
 //                        the largest deposit radius of each measure (no bins for an empty
 //                        deposit, one bin [r, r] when all radii are equal); with fixed edges,
-//                        radii outside [e_0, e_n] are not counted
+//                        radii outside [e_0, e_n] are not counted; radius_bin_mass: the ice
+//                        mass of each bin, as captured_mass counts it
 
 #include <span>
 #include <unordered_map>
@@ -83,6 +84,7 @@ struct ZoneDepositStats {
   std::vector<char> in_deposit;  // per store index
   std::vector<Real> radius_bin_edges;
   std::vector<Index> radius_bin_counts;
+  std::vector<Real> radius_bin_mass;  // kg (kg/m in 2D), per bin
 };
 
 class ZoneDeposit {
@@ -109,7 +111,8 @@ class ZoneDeposit {
 
  private:
   bool touches_zone(const particles::contact::ContactForceNetwork& net, Index c) const;
-  void bin_radii(std::span<const Real> radius, ZoneDepositStats& s) const;
+  void bin_radii(std::span<const Real> radius, std::span<const Real> mass,
+                 ZoneDepositStats& s) const;
 
   const mesh::Mesh* mesh_;
   std::vector<Index> faces_;

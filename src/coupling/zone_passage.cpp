@@ -24,10 +24,22 @@ bool meets_triangle(const Vec3& a, const Vec3& b, const Vec3& p0, const Vec3& p1
 }  // namespace
 
 ZonePassage::ZonePassage(const mesh::Mesh& mesh, std::vector<Index> faces,
-                         std::vector<int> upstream_sign, Real ice_density)
-    : mesh_(&mesh), faces_(std::move(faces)), ice_density_(ice_density) {
+                         std::vector<int> upstream_sign, Real ice_density,
+                         std::vector<Real> class_edges)
+    : mesh_(&mesh),
+      faces_(std::move(faces)),
+      ice_density_(ice_density),
+      edges_(std::move(class_edges)) {
   if (faces_.empty() || upstream_sign.size() != faces_.size())
     throw InputError("zone passage: the zone needs faces, each with its upstream side");
+  if (edges_.size() == 1) throw InputError("zone passage: size classes need at least 2 edges");
+  for (std::size_t k = 1; k < edges_.size(); ++k)
+    if (!(edges_[k] > edges_[k - 1]))
+      throw InputError("zone passage: the size class edges must increase strictly");
+  if (!edges_.empty()) {
+    totals_.passed_by_class.assign(edges_.size() - 1, 0);
+    totals_.passed_mass_by_class.assign(edges_.size() - 1, 0.0);
+  }
   lo_ = Vec3::Constant(std::numeric_limits<Real>::max());
   hi_ = -lo_;
   for (std::size_t k = 0; k < faces_.size(); ++k) {
@@ -71,6 +83,14 @@ int ZonePassage::crossing(std::size_t k, const Vec3& a, const Vec3& b) const {
   return up_a ? 1 : -1;
 }
 
+void ZonePassage::restore(const ZonePassageTotals& totals) {
+  const std::size_t n = edges_.empty() ? 0 : edges_.size() - 1;
+  if (totals.passed_by_class.size() != n || totals.passed_mass_by_class.size() != n)
+    throw InputError("zone passage: " + std::to_string(totals.passed_by_class.size()) +
+                     " size classes restored for " + std::to_string(n));
+  totals_ = totals;
+}
+
 void ZonePassage::remember(const particles::ParticleStore& store) {
   before_.clear();
   const auto id = store.id();
@@ -98,6 +118,10 @@ void ZonePassage::count(const particles::ParticleStore& store) {
     if (net > 0) {
       ++totals_.passed;
       totals_.passed_mass += mass;
+      if (const Index k = size_class(edges_, r[p]); k >= 0) {
+        ++totals_.passed_by_class[static_cast<std::size_t>(k)];
+        totals_.passed_mass_by_class[static_cast<std::size_t>(k)] += mass;
+      }
     } else {
       ++totals_.returned;
       totals_.returned_mass += mass;

@@ -9,6 +9,10 @@
 //
 // Mass: the ice of the particle, (1 - eps_p) rho_ice times its measure (disk area in 2D: per
 // unit depth, as coupling/zone_deposit.hpp counts the deposit).
+//
+// Size classes: with radius edges e_0 < ... < e_n, the crossings downstream are also counted per
+// class [e_k, e_k+1) (the last closed; particle_measure.hpp, size_class), with their mass; radii
+// outside [e_0, e_n] are in no class.
 
 #include <cstdint>
 #include <span>
@@ -26,14 +30,17 @@ struct ZonePassageTotals {
   std::int64_t returned = 0;  // crossings back upstream
   Real passed_mass = 0;       // ice mass of the crossings downstream [kg; kg/m in 2D]
   Real returned_mass = 0;     // ... and back upstream
+  std::vector<std::int64_t> passed_by_class;  // per size class (empty without classes)
+  std::vector<Real> passed_mass_by_class;
 };
 
 class ZonePassage {
  public:
   // faces: the zone's internal faces; upstream_sign[k]: +1 where the owner of faces[k] is
-  // upstream, -1 where its neighbour is (fluid/zone_upstream_side.hpp).
+  // upstream, -1 where its neighbour is (fluid/zone_upstream_side.hpp); class_edges: the size
+  // classes' radius edges (m, strictly increasing, none or at least 2). InputError otherwise.
   ZonePassage(const mesh::Mesh& mesh, std::vector<Index> faces, std::vector<int> upstream_sign,
-              Real ice_density);
+              Real ice_density, std::vector<Real> class_edges = {});
 
   // Before a step: where each particle is.
   void remember(const particles::ParticleStore& store);
@@ -41,7 +48,9 @@ class ZonePassage {
   void count(const particles::ParticleStore& store);
 
   const ZonePassageTotals& totals() const { return totals_; }
-  void restore(const ZonePassageTotals& totals) { totals_ = totals; }
+  const std::vector<Real>& class_edges() const { return edges_; }
+  // InputError if the totals do not have one value per size class.
+  void restore(const ZonePassageTotals& totals);
 
  private:
   // +1 / -1 when a -> b crosses face k downstream / upstream, 0 when it misses it.
@@ -52,6 +61,7 @@ class ZonePassage {
   std::vector<Vec3> downstream_;  // unit normal per face, pointing downstream
   Vec3 lo_, hi_;                  // box of the zone's points
   Real ice_density_;
+  std::vector<Real> edges_;
   std::unordered_map<Index, Vec3> before_;
   ZonePassageTotals totals_;
 };

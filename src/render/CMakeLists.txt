@@ -5,6 +5,7 @@ add_library(frazil_render
   axes.cpp
   log_axis.cpp
   csv_table.cpp
+  deposit_map_figures.cpp
   canvas.cpp
   colormap.cpp
   coolwarm_table.cpp

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include <fmt/format.h>
 
@@ -48,7 +49,60 @@ std::string probe_unit(const std::string& name) {
   return "";
 }
 
+// Whether `names` starts with `head` and the rest are the size-class columns <count>_r.. then
+// <mass>_r.., as many of each.
+bool with_classes(const std::vector<std::string>& names, std::initializer_list<const char*> head,
+                  const char* count, const char* mass) {
+  if (names.size() < head.size() || !std::equal(head.begin(), head.end(), names.begin()))
+    return false;
+  const std::size_t rest = names.size() - head.size();
+  if (rest % 2 != 0) return false;
+  for (std::size_t k = 0; k < rest / 2; ++k) {
+    if (!parse_size_class_column(names[head.size() + k], count) ||
+        !parse_size_class_column(names[head.size() + rest / 2 + k], mass))
+      return false;
+  }
+  return true;
+}
+
+// The units and groups of the size-class columns after `head` columns.
+void add_classes(MonitorFigureSpec& s, std::size_t head, const std::string& mass_unit) {
+  const std::size_t n = (s.columns.size() - head) / 2;
+  if (n == 0) return;
+  std::vector<std::size_t> counts, masses;
+  for (std::size_t k = 0; k < n; ++k) {
+    s.units.push_back("-");
+    counts.push_back(head + k);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    s.units.push_back(mass_unit);
+    masses.push_back(head + n + k);
+  }
+  s.groups.push_back(counts);
+  s.groups.push_back(masses);
+}
+
 }  // namespace
+
+std::string size_class_column(const std::string& prefix, double lo, double hi) {
+  return fmt::format("{}_r{:g}_{:g}um", prefix, 1e6 * lo, 1e6 * hi);
+}
+
+std::optional<std::pair<double, double>> parse_size_class_column(const std::string& name,
+                                                                 const std::string& prefix) {
+  const std::string head = prefix + "_r";
+  if (!name.starts_with(head) || !name.ends_with("um")) return std::nullopt;
+  const std::string body = name.substr(head.size(), name.size() - head.size() - 2);
+  const std::size_t bar = body.find('_');
+  if (bar == std::string::npos) return std::nullopt;
+  const std::string a = body.substr(0, bar), b = body.substr(bar + 1);
+  char* end = nullptr;
+  const double lo = std::strtod(a.c_str(), &end);
+  if (a.empty() || *end != '\0') return std::nullopt;
+  const double hi = std::strtod(b.c_str(), &end);
+  if (b.empty() || *end != '\0') return std::nullopt;
+  return std::pair{1e-6 * lo, 1e-6 * hi};
+}
 
 MonitorFigureSpec monitor_figure_spec(const std::vector<std::string>& names, int dim) {
   const bool plane = dim == 2;
@@ -56,11 +110,20 @@ MonitorFigureSpec monitor_figure_spec(const std::vector<std::string>& names, int
   const std::string flow = plane ? "m²/s" : "m³/s";
   MonitorFigureSpec s;
   s.columns = names;
-  if (same(names,
-           {"captured", "captured_mass", "thickness_mean", "thickness_max", "covered_fraction",
-            "solid_fraction", "fuel_fraction", "pressure_difference", "zone_force"})) {
-    s.units = {"-", plane ? "kg/m" : "kg", "m", "m", "-", "-", "-", "Pa", force};
+  const std::string mass = plane ? "kg/m" : "kg";
+  if (with_classes(
+          names,
+          {"captured", "captured_mass", "thickness_mean", "thickness_max", "covered_fraction",
+           "solid_fraction", "fuel_fraction", "pressure_difference", "zone_force"},
+          "captured", "captured_mass")) {
+    s.units = {"-", mass, "m", "m", "-", "-", "-", "Pa", force};
     s.groups = {{0}, {1}, {2, 3}, {4, 5, 6}, {7}, {8}};
+    add_classes(s, 9, mass);
+  } else if (with_classes(names, {"passed", "returned", "passed_mass", "returned_mass"}, "passed",
+                          "passed_mass")) {
+    s.units = {"-", "-", mass, mass};
+    s.groups = {{0, 1}, {2, 3}};
+    add_classes(s, 4, mass);
   } else if (same(names,
                   {"fx", "fy", "fz", "cd", "cl", "fx_p", "fy_p", "fz_p", "fx_v", "fy_v", "fz_v"})) {
     s.units = {force, force, force, "-", "-", force, force, force, force, force, force};

@@ -7,13 +7,22 @@
 // column names of each monitor type.
 
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "render/csv_table.hpp"
 #include "render/figure_options.hpp"
 
 namespace frazil::render {
+
+// The size-class columns of the deposit and passage monitors: <prefix>_r<lo>_<hi>um, lo and hi
+// the class's radius edges in micrometres (6 significant digits, "{:g}"), e.g. captured_r150_170um.
+std::string size_class_column(const std::string& prefix, double lo, double hi);
+// The edges (m) of a column named so with this prefix, else nullopt.
+std::optional<std::pair<double, double>> parse_size_class_column(const std::string& name,
+                                                                 const std::string& prefix);
 
 struct MonitorFigureSpec {
   std::vector<std::string> columns;              // after "time"
@@ -24,8 +33,9 @@ struct MonitorFigureSpec {
 // Columns with the same unit drawn together, in order of first appearance.
 std::vector<std::vector<std::size_t>> groups_by_unit(const std::vector<std::string>& units);
 
-// The spec of a monitor CSV from its column names (the first, "time", left out): the deposit,
-// forces, pressure_difference, flow_rate, valve, probes, field_stats and error_norm monitors
+// The spec of a monitor CSV from its column names (the first, "time", left out): the deposit
+// and passage (with their size-class columns, drawn as counts and masses by class), forces,
+// pressure_difference, flow_rate, valve, probes, field_stats and error_norm monitors
 // of docs/outputs.md; `dim` picks the 2D units (per metre of depth). Columns of no known monitor
 // get the unit "" and are drawn together.
 MonitorFigureSpec monitor_figure_spec(const std::vector<std::string>& names, int dim);

@@ -143,6 +143,14 @@ ResultsPlot plot_results(const fs::path& results, const ResultsPlotOptions& opti
   const bool timed = series && series->has("time");
   out.files = draw_run_figures(figures_dir, snapshots, timed ? &*series : nullptr, o);
 
+  if (options.deposit_maps) {
+    const std::optional<double> at =
+        out.snapshot_times.empty() ? std::nullopt : std::optional(out.snapshot_times.back());
+    out.deposit_maps =
+        draw_deposit_maps(results, figures_dir, o.figure, options.figures.case_name, at);
+    for (const DepositMap& d : out.deposit_maps) out.files.push_back(d.figure);
+  }
+
   const int dim = out.three_d || snapshots.empty() ? 3 : 2;
   const bool steady = series && !series->names().empty() && series->names().front() == "iteration";
   for (const fs::path& f : options.monitors ? monitor_files : std::vector<fs::path>{}) {

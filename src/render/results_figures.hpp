@@ -8,6 +8,8 @@
 //                                the panel of all times; a 3D run's maps are the cut of a plane
 //                                (vtk_snapshot.hpp; default its mid-plane), with the particles
 //                                it meets drawn over the fields
+//   deposit_<name>.pvd           deposit_<name>: the deposit thickness map of a filter zone at
+//                                the last snapshot drawn (deposit_map_figures.hpp)
 //   monitors/<name>.csv          monitor_<name>[_k] (monitor_figures.hpp)
 // into RESULTS/figures/. Nothing else is read: figures/ may be gone.
 
@@ -15,6 +17,7 @@
 #include <optional>
 #include <vector>
 
+#include "render/deposit_map_figures.hpp"
 #include "render/plane_cut.hpp"
 #include "render/run_figures.hpp"
 
@@ -30,14 +33,16 @@ struct ResultsPlotOptions {
   std::optional<double> plane_offset;
   std::filesystem::path out_dir;  // where the figures go; empty: RESULTS/figures
   bool monitors = true;           // the monitor figures too
+  bool deposit_maps = true;       // the deposit thickness maps too
 };
 
 struct ResultsPlot {
   std::vector<std::filesystem::path> files;
   std::vector<double> snapshot_times;  // the saved times drawn
   bool three_d = false;
-  std::optional<CutPlane> plane;    // the cut drawn (3D)
-  std::vector<std::string> fields;  // the cell fields of the maps, in panel order
+  std::optional<CutPlane> plane;         // the cut drawn (3D)
+  std::vector<std::string> fields;       // the cell fields of the maps, in panel order
+  std::vector<DepositMap> deposit_maps;  // drawn, their figures also in files
 };
 
 // The saved snapshot times of a results folder (fields.pvd, else particles.pvd), in order;

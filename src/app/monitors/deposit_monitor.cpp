@@ -2,32 +2,55 @@
 
 #include <fmt/format.h>
 
+#include "render/monitor_figures.hpp"
+
 namespace frazil::app {
 
 DepositMonitor::DepositMonitor(std::string name, std::int64_t every_steps,
                                coupling::ZoneDeposit deposit,
                                const particles::ParticleSystem& particles,
-                               const coupling::CoupledSystem& coupled, Real dt, int dim)
+                               const coupling::CoupledSystem& coupled, Real dt, int dim,
+                               std::vector<Real> size_classes)
     : SeriesMonitor(std::move(name), every_steps),
       deposit_(std::move(deposit)),
       particles_(&particles),
       coupled_(&coupled),
       dt_(dt),
-      dim_(dim) {}
+      dim_(dim),
+      classes_(std::move(size_classes)) {}
 
 std::vector<std::string> DepositMonitor::columns() const {
-  return {"captured",      "captured_mass",       "thickness_mean",
-          "thickness_max", "covered_fraction",    "solid_fraction",
-          "fuel_fraction", "pressure_difference", "zone_force"};
+  std::vector<std::string> c{"captured",      "captured_mass",       "thickness_mean",
+                             "thickness_max", "covered_fraction",    "solid_fraction",
+                             "fuel_fraction", "pressure_difference", "zone_force"};
+  for (const char* prefix : {"captured", "captured_mass"})
+    for (std::size_t k = 0; k + 1 < classes_.size(); ++k)
+      c.push_back(render::size_class_column(prefix, classes_[k], classes_[k + 1]));
+  return c;
 }
 
 std::vector<std::string> DepositMonitor::units() const {
   const bool plane = dim_ == 2;  // per unit depth
-  return {"-", plane ? "kg/m" : "kg", "m", "m", "-", "-", "-", "Pa", plane ? "N/m" : "N"};
+  std::vector<std::string> u{"-",  plane ? "kg/m" : "kg", "m", "m", "-", "-", "-",
+                             "Pa", plane ? "N/m" : "N"};
+  const std::size_t n = classes_.empty() ? 0 : classes_.size() - 1;
+  u.insert(u.end(), n, "-");
+  u.insert(u.end(), n, plane ? "kg/m" : "kg");
+  return u;
 }
 
 std::vector<std::vector<std::size_t>> DepositMonitor::figure_groups() const {
-  return {{0}, {1}, {2, 3}, {4, 5, 6}, {7}, {8}};
+  std::vector<std::vector<std::size_t>> g{{0}, {1}, {2, 3}, {4, 5, 6}, {7}, {8}};
+  const std::size_t n = classes_.empty() ? 0 : classes_.size() - 1;
+  if (n == 0) return g;
+  std::vector<std::size_t> counts, masses;
+  for (std::size_t k = 0; k < n; ++k) {
+    counts.push_back(9 + k);
+    masses.push_back(9 + n + k);
+  }
+  g.push_back(counts);
+  g.push_back(masses);
+  return g;
 }
 
 std::vector<double> DepositMonitor::values(const fluid::FluidSolver& fluid) {
@@ -36,15 +59,21 @@ std::vector<double> DepositMonitor::values(const fluid::FluidSolver& fluid) {
       deposit_.measure(particles_->store(), coupled_->particle_ids(), particles_->contact_network(),
                        host_, coupled_->solid_fraction().alpha_raw(), fluid.pressure(), dt_);
   const coupling::ZoneDepositStats& s = last_;
-  return {static_cast<double>(s.captured),
-          s.captured_mass,
-          s.thickness_mean,
-          s.thickness_max,
-          s.covered_fraction,
-          s.solid_fraction,
-          s.fuel_fraction,
-          s.pressure_difference,
-          s.zone_force};
+  std::vector<double> v{static_cast<double>(s.captured),
+                        s.captured_mass,
+                        s.thickness_mean,
+                        s.thickness_max,
+                        s.covered_fraction,
+                        s.solid_fraction,
+                        s.fuel_fraction,
+                        s.pressure_difference,
+                        s.zone_force};
+  const std::size_t n = classes_.empty() ? 0 : classes_.size() - 1;
+  for (std::size_t k = 0; k < n; ++k)
+    v.push_back(k < s.radius_bin_counts.size() ? static_cast<double>(s.radius_bin_counts[k]) : 0.0);
+  for (std::size_t k = 0; k < n; ++k)
+    v.push_back(k < s.radius_bin_mass.size() ? s.radius_bin_mass[k] : 0.0);
+  return v;
 }
 
 std::string DepositMonitor::report(const fluid::FluidSolver& /*fluid*/) const {

@@ -1,9 +1,10 @@
 #pragma once
 // [monitor.<name>] type passage (schema/monitor.cpp): the particles that cross a filter or valve
 // zone in a coupled run (coupling/zone_passage.hpp), one row of monitors/<name>.csv per
-// recording: passed, returned, passed_mass, returned_mass, totals since the start (units in
-// docs/outputs.md; the masses per unit depth in 2D). The runner calls remember() before each
-// step and count() after it, whether or not the step is recorded.
+// recording: passed, returned, passed_mass, returned_mass, totals since the start, then per size
+// class of the passage (its class_edges) passed_r<lo>_<hi>um and, after them all,
+// passed_mass_r<lo>_<hi>um (units in docs/outputs.md; the masses per unit depth in 2D). The runner
+// calls remember() before each step and count() after it, whether or not the step is recorded.
 
 #include <string>
 #include <vector>

@@ -9,6 +9,8 @@
 //                  and the particles crossing filter or valve zones (passage)
 //   fields.pvd particles.pvd contacts.pvd   VTK every output.every_steps steps, at the figure
 //                  times and at the end
+//   deposit_<name>.pvd   with the VTK, where the deposit monitor <name> measured at that step:
+//                  the thickness map over its zone's faces (deposit_map_output.hpp)
 //   figures/       2D: solid fraction, velocity and particles at the figure times; every
 //                  monitor's time series
 //   checkpoints/   every output.checkpoint_every_steps steps or _every_seconds of wall clock,
@@ -30,6 +32,7 @@
 #include "app/runner_registry.hpp"
 #include "app/runners/checkpoint_schedule.hpp"
 #include "app/runners/coupled_any_mesh_checkpoint.hpp"
+#include "app/runners/deposit_map_output.hpp"
 #include "app/runners/fluid_checkpoint.hpp"
 #include "app/runners/last_good_state.hpp"
 #include "app/runners/monitor_recorder.hpp"
@@ -98,12 +101,14 @@ struct CoupledRun {
 // The faces of a passage monitor's zone with their upstream sides: a valve's own; a filter's
 // from the first injector's patch across the filter and valve zones, which together separate
 // the domain (a filter in parallel with a by-pass does not on its own).
-coupling::ZonePassage make_passage(const CoupledSetup& s, const std::string& zone) {
+coupling::ZonePassage make_passage(const CoupledSetup& s, const std::string& zone,
+                                   const std::vector<Real>& classes) {
   const mesh::Mesh& mesh = *s.fluid.mesh;
   const Real ice = s.injectors.front().ice_density;
   for (const auto& valve : s.fluid.valves)
     if (valve->name() == zone)
-      return coupling::ZonePassage(mesh, valve->zone().faces, valve->zone().upstream_sign, ice);
+      return coupling::ZonePassage(mesh, valve->zone().faces, valve->zone().upstream_sign, ice,
+                                   classes);
   std::vector<Index> separating, faces;
   for (const mesh::FaceZone& z : mesh.face_zones()) {
     const bool filter = std::any_of(s.filters.begin(), s.filters.end(),
@@ -116,7 +121,7 @@ coupling::ZonePassage make_passage(const CoupledSetup& s, const std::string& zon
   std::sort(separating.begin(), separating.end());
   const mesh::Patch& inlet = *mesh.find_patch(s.injectors.front().patch);
   std::vector<int> sign = fluid::upstream_signs(mesh, separating, inlet, faces);
-  return coupling::ZonePassage(mesh, std::move(faces), std::move(sign), ice);
+  return coupling::ZonePassage(mesh, std::move(faces), std::move(sign), ice, classes);
 }
 
 // A valve's zone holds the particles back while it is shut and lets them through while open.
@@ -145,15 +150,18 @@ CoupledRun build_run(CoupledSetup& s, Real dt) {
     // The ice of the first injector (the injectors of one case release the same ice).
     coupling::ZoneDepositParams params;
     params.ice_density = s.injectors.front().ice_density;
+    params.radius_bin_edges = d.size_classes;
     coupling::ZoneDeposit deposit(mesh, *zone, coupling::ZoneContacts{part->planes, part->faces},
                                   s.upstream_point, params);
-    auto monitor = std::make_unique<DepositMonitor>(d.name, d.every_steps, std::move(deposit),
-                                                    *r.particles, *r.coupled, dt, mesh.dim());
+    auto monitor =
+        std::make_unique<DepositMonitor>(d.name, d.every_steps, std::move(deposit), *r.particles,
+                                         *r.coupled, dt, mesh.dim(), d.size_classes);
     s.fluid.monitors.push_back(std::move(monitor));
   }
   for (const PassageMonitorSetup& p : s.passages) {
-    auto monitor = std::make_unique<PassageMonitor>(
-        p.name, p.every_steps, p.zone, make_passage(s, p.zone), *r.particles, mesh.dim());
+    auto monitor = std::make_unique<PassageMonitor>(p.name, p.every_steps, p.zone,
+                                                    make_passage(s, p.zone, p.size_classes),
+                                                    *r.particles, mesh.dim());
     r.passages.push_back(monitor.get());
     s.fluid.monitors.push_back(std::move(monitor));
   }
@@ -216,6 +224,20 @@ void run_coupled(RunContext& context, CoupledSetup& s, const std::string& identi
   SnapshotOutput output = resume.progress
                               ? SnapshotOutput(context.results, resume.progress->snapshots)
                               : SnapshotOutput(context.results);
+  // The thickness maps of the deposit monitors, written with the VTK.
+  std::vector<std::pair<const DepositMonitor*, DepositMapOutput>> deposit_maps;
+  if (run.output.vtk) {
+    for (const auto& m : s.fluid.monitors) {
+      const auto* deposit = dynamic_cast<const DepositMonitor*>(m.get());
+      if (deposit == nullptr) continue;
+      deposit_maps.emplace_back(
+          deposit, DepositMapOutput(context.results, deposit->name(), mesh, deposit->deposit()));
+      if (resume.progress) deposit_maps.back().second.resume(r.fluid->time(), dt);
+    }
+  }
+  const auto measured_at = [&](const DepositMonitor& d, long n) {
+    return n == steps || n % d.every_steps() == 0;
+  };
   const InterruptHandler interrupts;
   CheckpointSchedule schedule(run.checkpoint);
   ProgressBar progress;
@@ -227,7 +249,7 @@ void run_coupled(RunContext& context, CoupledSetup& s, const std::string& identi
     const std::size_t count = static_cast<std::size_t>(r.particles->store().size());
     for (const auto& m : s.fluid.monitors) {
       const auto* deposit = dynamic_cast<const DepositMonitor*>(m.get());
-      if (deposit == nullptr || !(n == steps || n % deposit->every_steps() == 0)) continue;
+      if (deposit == nullptr || !measured_at(*deposit, n)) continue;
       const std::vector<char>& in = deposit->last().in_deposit;
       if (in.size() != count) continue;
       held.resize(count, 0);
@@ -243,6 +265,9 @@ void run_coupled(RunContext& context, CoupledSetup& s, const std::string& identi
       snap.particle_in_deposit = held;
     }
     if (run.output.vtk) output.write_vtk(snap);
+    for (auto& [deposit, map] : deposit_maps)
+      if (n >= 0 && measured_at(*deposit, n) && !deposit->last().face_thickness.empty())
+        map.write(t, deposit->last().face_thickness);
     if (figure && run.output.figures && mesh.dim() == 2) output.write_figure_data(snap);
   };
   auto checkpoint_now = [&](long n) {

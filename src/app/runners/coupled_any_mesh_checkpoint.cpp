@@ -24,7 +24,11 @@ std::string coupled_any_mesh_identity(const CoupledSetup& s) {
   for (const DepositMonitorSetup& d : s.deposits) deposits.push_back(d.name + " on " + d.zone);
   text += fmt::format("deposit monitors = {}\n", fmt::join(deposits, ", "));
   std::vector<std::string> passages;
-  for (const PassageMonitorSetup& p : s.passages) passages.push_back(p.name + " on " + p.zone);
+  for (const PassageMonitorSetup& p : s.passages)
+    passages.push_back(p.name + " on " + p.zone +
+                       (p.size_classes.empty() ? std::string()
+                                               : fmt::format(" (size classes {:.17g} m)",
+                                                             fmt::join(p.size_classes, " "))));
   text += fmt::format("passage monitors = {}\n", fmt::join(passages, ", "));
   return text;
 }
@@ -44,6 +48,8 @@ io::CheckpointFile make_coupled_any_mesh_checkpoint(const std::string& identity,
     const coupling::ZonePassageTotals& t = o.passages[k]->totals();
     c.add(fmt::format("passage.{}.counts", k), std::vector<std::int64_t>{t.passed, t.returned});
     c.add(fmt::format("passage.{}.mass", k), std::vector<double>{t.passed_mass, t.returned_mass});
+    c.add(fmt::format("passage.{}.class_counts", k), t.passed_by_class);
+    c.add(fmt::format("passage.{}.class_mass", k), t.passed_mass_by_class);
   }
   c.add("run.progress", std::vector<std::int64_t>{progress.step, progress.series_rows});
   c.add("run.monitor_recordings", progress.monitor_recordings);
@@ -69,7 +75,18 @@ CoupledAnyMeshProgress restore_coupled_any_mesh_checkpoint(const io::CheckpointF
   for (std::size_t k = 0; k < o.passages.size(); ++k) {
     const std::vector<std::int64_t> n = r.ints(fmt::format("passage.{}.counts", k), 2);
     const std::vector<double> m = r.reals(fmt::format("passage.{}.mass", k), 2);
-    o.passages[k]->restore({n[0], n[1], m[0], m[1]});
+    const std::string classes = fmt::format("passage.{}.class_counts", k);
+    if (!c.has(classes))
+      throw InputError(fmt::format("checkpoint has no record {}: it was written before the "
+                                   "passage monitors counted by size class; run the case from "
+                                   "the start",
+                                   classes),
+                       {c.source(), 0, 0});
+    const std::size_t n_classes =
+        o.passages[k]->class_edges().empty() ? 0 : o.passages[k]->class_edges().size() - 1;
+    const std::vector<std::int64_t> nc = r.ints(classes, n_classes);
+    const std::vector<double> mc = r.reals(fmt::format("passage.{}.class_mass", k), n_classes);
+    o.passages[k]->restore({n[0], n[1], m[0], m[1], nc, mc});
   }
 
   CoupledAnyMeshProgress progress;

@@ -121,16 +121,40 @@ void declare_monitor(config::Schema& schema) {
       "columns time, captured, captured_mass (kg; per unit depth in 2D), thickness_mean and "
       "thickness_max (m, along the zone's upstream normal; the mean over the whole zone), "
       "covered_fraction, solid_fraction, fuel_fraction (between and inside the particles), "
-      "pressure_difference (Pa, upstream minus downstream cells), zone_force (N).");
+      "pressure_difference (Pa, upstream minus downstream cells), zone_force (N), then two "
+      "columns per size class (size_classes). With output.vtk, deposit_<name>.pvd maps the "
+      "thickness over the zone's faces (docs/outputs.md).");
   deposit.string("zone").non_empty().required().doc("The filter zone ([zone.<name>] type filter).");
+  const char* classes_doc =
+      "Radius edges of the size classes [r0, r1, ...] (strictly increasing; class k is [r_k, "
+      "r_k+1), the last one closed, radii outside [r0, rn] not counted), each class adding two "
+      "columns named after it in micrometres; default: 5 classes of equal width from the "
+      "smallest r_min to the largest r_max of the injectors (one class when they are equal).";
+  deposit.real_array("size_classes", "m")
+      .min_length(2)
+      .positive()
+      .increasing()
+      .optional()
+      .doc(std::string(classes_doc) +
+           " Columns captured_r<lo>_<hi>um (the deposit's particles of that class) and "
+           "captured_mass_r<lo>_<hi>um (their ice, kg; per unit depth in 2D).");
 
   auto passage = family.type(
       "passage",
       "Coupled cases: the particles that cross a filter or valve zone (the ice a by-pass valve "
       "lets through, what passes a sieve), counted from each particle's move over a step; "
       "columns time, passed and returned (crossings downstream and back upstream since the "
-      "start), passed_mass and returned_mass (their ice, kg; per unit depth in 2D).");
+      "start), passed_mass and returned_mass (their ice, kg; per unit depth in 2D), then two "
+      "columns per size class (size_classes).");
   passage.string("zone").non_empty().required().doc("A [zone.<name>] of type filter or valve.");
+  passage.real_array("size_classes", "m")
+      .min_length(2)
+      .positive()
+      .increasing()
+      .optional()
+      .doc(std::string(classes_doc) +
+           " Columns passed_r<lo>_<hi>um and passed_mass_r<lo>_<hi>um: the crossings "
+           "downstream of that class since the start and their ice (kg; per unit depth in 2D).");
 }
 
 }  // namespace frazil::app::schema

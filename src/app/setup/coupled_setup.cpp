@@ -204,7 +204,9 @@ void read_deposit_monitors(const config::ResolvedConfig& cfg, CoupledSetup& s) {
   for (const config::ResolvedTable& t : cfg.tables("monitor")) {
     if (t.type() != "deposit") continue;
     t.mark_used();
-    DepositMonitorSetup d{t.name(), t.get_string("zone"), t.get_int("every_steps")};
+    DepositMonitorSetup d{t.name(), t.get_string("zone"), t.get_int("every_steps"),
+                          t.has("size_classes") ? t.get_real_array("size_classes")
+                                                : default_size_classes(s.injectors)};
     const bool known = std::any_of(s.filters.begin(), s.filters.end(),
                                    [&](const FilterZoneSetup& f) { return f.name == d.zone; });
     if (!known) {
@@ -244,7 +246,9 @@ void read_passage_monitors(const config::ResolvedConfig& cfg, CoupledSetup& s) {
   for (const config::ResolvedTable& t : cfg.tables("monitor")) {
     if (t.type() != "passage") continue;
     t.mark_used();
-    PassageMonitorSetup m{t.name(), t.get_string("zone"), t.get_int("every_steps")};
+    PassageMonitorSetup m{t.name(), t.get_string("zone"), t.get_int("every_steps"),
+                          t.has("size_classes") ? t.get_real_array("size_classes")
+                                                : default_size_classes(s.injectors)};
     if (std::find(names.begin(), names.end(), m.zone) == names.end()) {
       problems.push_back({t.where("zone"),
                           fmt::format("{}: '{}' is not a filter or valve zone (they are: {})",
@@ -259,6 +263,21 @@ void read_passage_monitors(const config::ResolvedConfig& cfg, CoupledSetup& s) {
 }
 
 }  // namespace
+
+std::vector<Real> default_size_classes(const std::vector<coupling::InjectionParams>& injectors) {
+  if (injectors.empty()) return {};
+  Real lo = injectors.front().r_min, hi = injectors.front().r_max;
+  for (const coupling::InjectionParams& i : injectors) {
+    lo = std::min(lo, i.r_min);
+    hi = std::max(hi, i.r_max);
+  }
+  if (!(hi > lo)) return {lo * (1 - 1e-6), lo * (1 + 1e-6)};
+  constexpr int n = 5;
+  std::vector<Real> edges(n + 1);
+  for (int k = 0; k < n; ++k) edges[k] = lo + (hi - lo) * k / n;
+  edges[n] = hi;
+  return edges;
+}
 
 bool is_coupled_case_on_any_mesh(const config::ResolvedConfig& config) {
   return !config.tables("boundary").empty() || !config.tables("injector").empty();

@@ -33,12 +33,14 @@ struct DepositMonitorSetup {
   std::string name;  // monitors/<name>.csv
   std::string zone;  // a filter zone
   std::int64_t every_steps = 1;
+  std::vector<Real> size_classes;  // radius edges, m (the key, else default_size_classes)
 };
 
 struct PassageMonitorSetup {
   std::string name;  // monitors/<name>.csv
   std::string zone;  // a filter or valve zone
   std::int64_t every_steps = 1;
+  std::vector<Real> size_classes;  // radius edges, m
 };
 
 struct CoupledSetup {
@@ -59,6 +61,11 @@ struct CoupledSetup {
 
   std::string summary() const;
 };
+
+// The size classes of the deposit and passage monitors without a size_classes key: 5 classes of
+// equal width from the smallest r_min to the largest r_max of the injectors, one class about r
+// (r (1 -+ 1e-6)) when they are equal; empty without injectors.
+std::vector<Real> default_size_classes(const std::vector<coupling::InjectionParams>& injectors);
 
 // A coupled case that describes its mesh's patches ([boundary.<patch>] tables) rather than the
 // built-in filter channel.

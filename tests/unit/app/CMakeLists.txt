@@ -77,3 +77,7 @@ frazil_add_test(NAME test_app_report_command LABEL unit
   SOURCES test_report_command.cpp
   LIBS frazil_app_lib)
 target_compile_definitions(test_app_report_command PRIVATE FRAZIL_EXECUTABLE="$<TARGET_FILE:frazil>")
+# The deposit thickness map of a filter zone and its figure, on deposits built by hand.
+frazil_add_test(NAME test_app_deposit_map LABEL unit
+  SOURCES test_deposit_map.cpp
+  LIBS frazil_app_lib)

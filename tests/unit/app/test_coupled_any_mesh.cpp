@@ -25,6 +25,7 @@
 #include "io/pvd_reader.hpp"
 #include "io/vtk_reader.hpp"
 #include "render/csv_table.hpp"
+#include "render/deposit_map_figures.hpp"
 #include "restart_harness.hpp"
 
 namespace frazil::app {
@@ -217,6 +218,33 @@ TEST_F(CoupledAnyMesh, APipeWithAFilterDiskRunsAndBuildsADeposit) {
   const std::vector<double>& state = cloud.find_point_array("state")->values;
   EXPECT_EQ(std::count(state.begin(), state.end(), 1.0),
             static_cast<long>(cake.column("captured").back()));
+
+  // The thickness map over the filter's faces, written with the VTK: its area-weighted mean is
+  // the monitor's thickness_mean at that time, its largest value thickness_max.
+  const std::vector<io::PvdEntry> maps = io::read_pvd(results / "deposit_cake.pvd");
+  ASSERT_EQ(maps.size(), snapshots.size());
+  const io::VtkDataSet map = io::read_vtk_xml(maps.back().file);
+  EXPECT_GT(map.polys.size(), 20u);
+  const std::vector<double>& h = map.find_cell_array("deposit_thickness")->values;
+  EXPECT_DOUBLE_EQ(render::deposit_map_mean(map, "map"), cake.column("thickness_mean").back());
+  EXPECT_DOUBLE_EQ(*std::max_element(h.begin(), h.end()), cake.column("thickness_max").back());
+  // The size classes (by default 5 over the injector's [r_min, r_max]) hold every captured
+  // particle and its mass.
+  double count = 0, mass = 0;
+  for (const std::string& c : cake.names()) {
+    if (c.starts_with("captured_r")) count += cake.column(c).back();
+    if (c.starts_with("captured_mass_r")) mass += cake.column(c).back();
+  }
+  EXPECT_EQ(cake.names().size(), 1u + 9u + 2u * 5u);
+  EXPECT_TRUE(cake.has("captured_r150_170um") && cake.has("captured_mass_r230_250um"));
+  EXPECT_EQ(count, cake.column("captured").back());
+  EXPECT_NEAR(mass, cake.column("captured_mass").back(), 1e-12 * mass);
+
+  // `frazil plot` draws the map seen along the filter's normal.
+  const testing::CliResult plot =
+      testing::run_in_process({"plot", results.string(), "--width", "400"}, default_runners());
+  ASSERT_EQ(plot.exit_code, 0) << plot.err;
+  EXPECT_TRUE(fs::exists(results / "figures" / "deposit_cake.png"));
 }
 
 // The pipe on 5 mm tetrahedra (some 700 cells) at 10 000 ppm, with the fluid's monitors too: the
@@ -230,6 +258,10 @@ patches = ["inlet", "outlet"]
 [monitor.flow]
 type = "flow_rate"
 patch = "outlet"
+[monitor.through]
+type = "passage"
+zone = "filter"
+size_classes = [1e-4, 2e-4, 3e-4]
 )";
   auto args = [&](const fs::path& out, int steps) {
     return std::vector<std::string>{"run",   (dir_ / "case.toml").string(),
@@ -261,8 +293,11 @@ patch = "outlet"
   EXPECT_GT(at.integers("particles.id").size(), 100u);
   EXPECT_GT(at.reals("contact.multipliers").size(), 0u);
 
-  // 3 monitors, 3 .pvd with 8 entries each, series.csv.
-  testing::expect_same_results(whole, parts, 40, 3 + 3 * 9 + 1);
+  // 4 monitors, 4 .pvd with 8 entries each (the fields, particles, contacts and the deposit
+  // map), series.csv.
+  EXPECT_EQ(io::read_pvd(whole / "deposit_cake.pvd").size(), 8u);
+  EXPECT_EQ(at.integers("passage.0.class_counts").size(), 2u);
+  testing::expect_same_results(whole, parts, 40, 4 + 4 * 9 + 1);
   EXPECT_EQ(testing::lines_of(parts / "series.csv"), 41u);
   EXPECT_EQ(testing::lines_of(parts / "monitors" / "dp.csv"), 41u);
 }

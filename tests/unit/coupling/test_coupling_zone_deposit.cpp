@@ -231,6 +231,11 @@ TEST(ZoneDeposit, FixedRadiusBinsCountOnlyTheirRange) {
   const ZoneDepositStats st = zd.measure(s.store, s.ids, s.net, s.host, zeros, zeros, 1e-3);
   EXPECT_EQ(st.radius_bin_edges, prm.radius_bin_edges);
   EXPECT_EQ(st.radius_bin_counts, (std::vector<Index>{2, 1}));  // 1e-4 and 3e-4 outside
+  // The ice mass of each bin, as captured_mass weighs it (eps = 0.5, disks in 2D).
+  const auto mass = [](Real r) { return 0.5 * kIce * kPiRef * r * r; };
+  ASSERT_EQ(st.radius_bin_mass.size(), 2u);
+  EXPECT_NEAR(st.radius_bin_mass[0], mass(1.6e-4) + mass(1.9e-4), 1e-18);
+  EXPECT_NEAR(st.radius_bin_mass[1], mass(2.0e-4), 1e-18);
   prm.radius_bin_edges = {2e-4, 1e-4};
   EXPECT_THROW(ZoneDeposit(m, z, {{0}, {}}, Vec3(0, 0.005, 0), prm), InputError);
 }

@@ -1,7 +1,8 @@
 // Particles crossing a face zone (coupling/zone_passage.hpp): counted by the segment of their
 // move over a step against the zone's faces, downstream and back, with their ice mass. The
 // expected counts come from the moves chosen here; the mass from (1 - eps) rho_ice times the
-// particle measure written out.
+// particle measure written out; by size class, each crossing downstream in the class of its
+// radius (the last class closed, radii outside not counted).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -87,6 +88,41 @@ TEST(ZonePassage, CountsAMoveThroughTheDiskOnceWhereverItCrossesIn3D) {
   EXPECT_EQ(passage.totals().passed, 3);
   EXPECT_EQ(passage.totals().returned, 0);
   EXPECT_DOUBLE_EQ(passage.totals().passed_mass, 3 * (1 - kEps) * kIce * 4.0 / 3.0 * kPi * 1e-12);
+}
+
+TEST(ZonePassage, CountsTheCrossingsDownstreamBySizeClass) {
+  const mesh::Mesh m = mesh::make_channel_2d({0.1, 0.025, 10, 5, 1.0, false, 0.05});
+  const mesh::FaceZone& z = *m.find_zone("filter");
+  std::vector<int> sign;
+  for (const Index f : z.faces) sign.push_back(m.face_area_vector(f).x() > 0 ? 1 : -1);
+  ZonePassage passage(m, z.faces, sign, kIce, {1e-4, 2e-4, 3e-4});
+  ASSERT_EQ(passage.totals().passed_by_class.size(), 2u);
+  // Radii 1e-4 (first class), 2e-4 (its lower edge: the second), 3e-4 (the last edge: the
+  // second, closed), 4e-4 (outside), all crossing downstream; 1.5e-4 crossing back upstream.
+  particles::ParticleStore store;
+  const Real radii[] = {1e-4, 2e-4, 3e-4, 4e-4};
+  for (int k = 0; k < 4; ++k)
+    store.add(Vec3(0.049, 0.002 + 0.005 * k, 0), Vec3::Zero(), radii[k], 1e-8, kEps);
+  const Index back = store.add(Vec3(0.0505, 0.022, 0), Vec3::Zero(), 1.5e-4, 1e-8, kEps);
+  passage.remember(store);
+  for (int k = 0; k < 4; ++k) store.position()[k].x() = 0.051;
+  store.position()[back].x() = 0.0495;
+  passage.count(store);
+  const ZonePassageTotals& t = passage.totals();
+  EXPECT_EQ(t.passed, 4);
+  EXPECT_EQ(t.returned, 1);
+  EXPECT_EQ(t.passed_by_class, (std::vector<std::int64_t>{1, 2}));
+  const auto mass = [](Real r) { return (1 - kEps) * kIce * kPi * r * r; };
+  EXPECT_DOUBLE_EQ(t.passed_mass_by_class[0], mass(1e-4));
+  EXPECT_DOUBLE_EQ(t.passed_mass_by_class[1], mass(2e-4) + mass(3e-4));
+  EXPECT_DOUBLE_EQ(t.passed_mass, mass(1e-4) + mass(2e-4) + mass(3e-4) + mass(4e-4));
+
+  // Restored totals must have one value per class.
+  ZonePassageTotals wrong = t;
+  wrong.passed_by_class.pop_back();
+  EXPECT_THROW(passage.restore(wrong), InputError);
+  EXPECT_THROW(ZonePassage(m, z.faces, sign, kIce, {1e-4}), InputError);
+  EXPECT_THROW(ZonePassage(m, z.faces, sign, kIce, {2e-4, 1e-4}), InputError);
 }
 
 TEST(ZonePassage, RefusesAZoneWithoutFacesOrSides) {

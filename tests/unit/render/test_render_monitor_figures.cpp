@@ -37,6 +37,33 @@ TEST(MonitorFigures, SpecsOfTheMonitorTypesFromTheirColumns) {
   EXPECT_EQ(other.groups, (std::vector<std::vector<std::size_t>>{{0, 1}}));
 }
 
+TEST(MonitorFigures, SizeClassColumnsOfTheDepositAndPassageMonitors) {
+  EXPECT_EQ(size_class_column("captured", 150e-6, 170e-6), "captured_r150_170um");
+  EXPECT_EQ(size_class_column("passed_mass", 62.5e-6, 75e-6), "passed_mass_r62.5_75um");
+  const auto edges = parse_size_class_column("passed_mass_r62.5_75um", "passed_mass");
+  ASSERT_TRUE(edges);
+  EXPECT_DOUBLE_EQ(edges->first, 62.5e-6);
+  EXPECT_DOUBLE_EQ(edges->second, 75e-6);
+  EXPECT_FALSE(parse_size_class_column("passed_mass_r62.5_75um", "passed"));
+  EXPECT_FALSE(parse_size_class_column("captured_rx_75um", "captured"));
+  EXPECT_FALSE(parse_size_class_column("captured_r1_2", "captured"));
+
+  const MonitorFigureSpec deposit = monitor_figure_spec(
+      {"captured", "captured_mass", "thickness_mean", "thickness_max", "covered_fraction",
+       "solid_fraction", "fuel_fraction", "pressure_difference", "zone_force", "captured_r1_2um",
+       "captured_r2_3um", "captured_mass_r1_2um", "captured_mass_r2_3um"},
+      3);
+  ASSERT_EQ(deposit.groups.size(), 8u);
+  EXPECT_EQ(deposit.groups[6], (std::vector<std::size_t>{9, 10}));
+  EXPECT_EQ(deposit.groups[7], (std::vector<std::size_t>{11, 12}));
+  EXPECT_EQ(deposit.units[12], "kg");
+  const MonitorFigureSpec passage = monitor_figure_spec(
+      {"passed", "returned", "passed_mass", "returned_mass", "passed_r1_2um", "passed_mass_r1_2um"},
+      2);
+  EXPECT_EQ(passage.groups, (std::vector<std::vector<std::size_t>>{{0, 1}, {2, 3}, {4}, {5}}));
+  EXPECT_EQ(passage.units[5], "kg/m");
+}
+
 TEST(MonitorFigures, OneFilePerGroupAndNoneForNothingFinite) {
   const fs::path dir =
       fs::temp_directory_path() / ("frazil_monitor_figures_" + std::to_string(::getpid()));
