@@ -11,6 +11,7 @@
 #include "io/pvd_reader.hpp"
 #include "io/vtk_reader.hpp"
 #include "render/csv_table.hpp"
+#include "render/monitor_figures.hpp"
 #include "render/vtk_snapshot.hpp"
 
 namespace frazil::app {
@@ -108,6 +109,35 @@ std::optional<CapturedIce> captured_ice(const fs::path& results, const ResolvedC
   return ice;
 }
 
+// The size classes of a monitor's last row: the columns <count>_r.. with their <mass>_r...
+std::vector<MonitorClass> monitor_classes(const render::CsvTable& t, const std::string& count,
+                                          const std::string& mass) {
+  std::vector<MonitorClass> out;
+  if (t.n_rows() == 0) return out;
+  for (const std::string& name : t.names()) {
+    const auto edges = render::parse_size_class_column(name, count);
+    if (!edges) continue;
+    const std::string mass_name = mass + name.substr(count.size());
+    MonitorClass k;
+    k.r_lo = edges->first;
+    k.r_hi = edges->second;
+    k.count = t.column(name).back();
+    k.mass = t.has(mass_name) ? t.column(mass_name).back() : NAN;
+    out.push_back(k);
+  }
+  return out;
+}
+
+// y(t) of a series at time x, linear between its points; NaN outside its range.
+double interpolate(const TimeSeries& s, double x) {
+  if (s.t.empty() || x < s.t.front() || x > s.t.back()) return NAN;
+  const auto hi = std::lower_bound(s.t.begin(), s.t.end(), x);
+  const std::size_t k = static_cast<std::size_t>(hi - s.t.begin());
+  if (s.t[k] == x || k == 0) return s.y[k];
+  const double w = (x - s.t[k - 1]) / (s.t[k] - s.t[k - 1]);
+  return s.y[k - 1] + w * (s.y[k] - s.y[k - 1]);
+}
+
 }  // namespace
 
 std::vector<SizeClass> size_classes(const std::vector<double>& radius,
@@ -199,7 +229,33 @@ CloggingReport gather_clogging_report(const fs::path& results) {
       v.total_flow = r.flow_rate->y.back();
       v.filter_flow = *v.total_flow - v.valve_flow;
     }
+    for (std::size_t k = 0; k < open.size(); ++k) {
+      const bool was_open = k > 0 && open[k - 1] == 1.0, is_open = open[k] == 1.0;
+      if (is_open != was_open) v.events.push_back({time[k], is_open});
+    }
+    const auto q = m.table.column("flow_rate");
+    v.t.assign(time.begin(), time.end());
+    v.valve_q.assign(q.begin(), q.end());
+    if (r.flow_rate && !r.flow_rate->y.empty())
+      for (const double t : v.t) v.total_q.push_back(interpolate(*r.flow_rate, t));
     r.valves.push_back(v);
+  }
+
+  // The ice through the filter and valve zones: each passage monitor's last row.
+  for (const MonitorTable& m : monitors) {
+    if (!has_columns(m.table, {"time", "passed", "returned", "passed_mass", "returned_mass"}) ||
+        m.table.n_rows() == 0)
+      continue;
+    PassageReport p;
+    p.name = m.name;
+    p.zone = r.kase.text("monitor." + m.name, "zone");
+    p.valve = !p.zone.empty() && r.kase.text("zone." + p.zone, "type") == "valve";
+    p.passed = *last_of(m.table, "passed");
+    p.returned = *last_of(m.table, "returned");
+    p.passed_mass = *last_of(m.table, "passed_mass");
+    p.returned_mass = *last_of(m.table, "returned_mass");
+    p.classes = monitor_classes(m.table, "passed", "passed_mass");
+    r.passages.push_back(p);
   }
 
   // The deposit: series.csv's columns (the filter case), then each deposit monitor.
@@ -222,6 +278,7 @@ CloggingReport gather_clogging_report(const fs::path& results) {
     d.fuel_fraction = last_of(m.table, "fuel_fraction");
     d.captured = last_of(m.table, "captured");
     d.captured_mass = last_of(m.table, "captured_mass");
+    d.classes = monitor_classes(m.table, "captured", "captured_mass");
     r.deposits.push_back(d);
   }
   r.ice = captured_ice(results, r.kase);

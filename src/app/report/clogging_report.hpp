@@ -2,9 +2,12 @@
 // What `frazil report RESULTS_DIR` tells about a run (docs/outputs.md, "The clogging report"),
 // gathered from the results folder alone: the case (its resolved case.toml), the pressure drop
 // Δp(t) and flow rate Q(t) (series.csv columns, else the pressure_difference and flow_rate
-// monitors), the by-pass valves (their monitors: the time of opening and the flow split between
-// filter and by-pass at the end), the deposit (series.csv's deposit columns, or each deposit
-// monitor's last row) and the captured ice by size class (the last particles/*.vtp: the
+// monitors), the by-pass valves (their monitors: the times of opening and re-seating, the flow
+// split between filter and by-pass over time, the filter's share being the total flow Q(t),
+// interpolated at the valve monitor's times, less the valve's), the ice that crossed the valve
+// and filter zones (each passage monitor's last row, with its size classes), the deposit
+// (series.csv's deposit columns, or each deposit monitor's last row, with its size classes) and
+// the captured ice by size class (the last particles/*.vtp: the
 // particles of state 1, each of mass ρ_ice (1 − ε_p) 4/3 π r³, the sphere it stands for, also in
 // 2D). The page writers (report_pages.hpp) turn it into HTML and Markdown.
 
@@ -24,6 +27,11 @@ struct TimeSeries {
   std::vector<double> t, y;
 };
 
+struct ValveEvent {
+  double time = 0.0;   // s: the end of the step after which it changed
+  bool opened = true;  // false: re-seated
+};
+
 struct ValveReport {
   std::string name;
   std::optional<double> opened_at;  // s: the end of the first step after which it is open
@@ -31,6 +39,26 @@ struct ValveReport {
   double valve_flow = 0.0;            // at the end
   std::optional<double> filter_flow;  // total − valve, when the total flow is known
   std::optional<double> total_flow;
+  std::vector<ValveEvent> events;  // every opening and re-seating, in time order
+  // Over time, at the valve monitor's rows: the flow through the valve and the total flow
+  // (NaN where the run's flow rate does not reach; empty without a flow rate).
+  std::vector<double> t, valve_q, total_q;
+};
+
+// A size class of a monitor's columns (render/monitor_figures.hpp, size_class_column).
+struct MonitorClass {
+  double r_lo = 0.0, r_hi = 0.0;  // m
+  double count = 0.0;
+  double mass = 0.0;  // kg (kg/m in 2D)
+};
+
+// A passage monitor's last row: the ice that crossed a filter or valve zone since the start.
+struct PassageReport {
+  std::string name;    // the monitor
+  std::string zone;    // from the resolved case, "" if unknown
+  bool valve = false;  // the zone is a valve (the by-pass)
+  double passed = 0, returned = 0, passed_mass = 0, returned_mass = 0;
+  std::vector<MonitorClass> classes;
 };
 
 struct SizeClass {
@@ -46,6 +74,7 @@ struct DepositReport {
   std::optional<double> fuel_fraction;
   std::optional<double> captured;
   std::optional<double> captured_mass;  // the monitor's, kg (kg/m in 2D)
+  std::vector<MonitorClass> classes;    // a deposit monitor's size classes
 };
 
 struct CapturedIce {
@@ -65,6 +94,7 @@ struct CloggingReport {
   int dim = 3;
   std::optional<TimeSeries> pressure_drop, flow_rate;
   std::vector<ValveReport> valves;  // empty: no valve
+  std::vector<PassageReport> passages;
   std::vector<DepositReport> deposits;
   std::optional<CapturedIce> ice;  // nullopt: no particles file
   double end_time = 0.0;

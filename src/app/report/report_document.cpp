@@ -2,6 +2,7 @@
 
 #include "app/report/report_document.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -98,6 +99,35 @@ std::vector<ReportBlock> draw_report_figures(const CloggingReport& r,
   if (r.pressure_drop)
     add_series_figure(*r.pressure_drop, "pressure_drop", "Pressure drop", r, o, out);
   if (r.flow_rate) add_series_figure(*r.flow_rate, "flow_rate", "Flow rate", r, o, out);
+  for (const ValveReport& v : r.valves) {
+    if (v.t.empty()) continue;
+    render::SeriesPlot plot;
+    plot.title = "Flow split, valve " + v.name + " — " + r.name;
+    plot.y_label = "Flow rate";
+    plot.y_unit = r.dim == 2 ? "m²/s" : "m³/s";
+    render::Series bypass{"by-pass (valve " + v.name + ")", v.t, v.valve_q, 0, {}, false};
+    if (!v.total_q.empty()) {
+      render::Series filter{"filter (total − by-pass)", v.t, {}, 0, {}, false};
+      for (std::size_t k = 0; k < v.t.size(); ++k) filter.y.push_back(v.total_q[k] - v.valve_q[k]);
+      plot.series.push_back(std::move(filter));
+    }
+    plot.series.push_back(std::move(bypass));
+    if (!v.total_q.empty()) plot.series.push_back({"total", v.t, v.total_q, 0, {}, true});
+    const std::string stem = "flow_split_" + v.name;
+    const fs::path rel = fs::path("report") / (stem + ".png");
+    render::render_series_plot(r.results / rel, plot, o);
+    out.push_back({ReportBlock::Kind::figure,
+                   fmt::format("Flow split between the filter and the by-pass (valve {}) "
+                               "against time (monitors/{}.csv{})",
+                               v.name, v.name,
+                               v.total_q.empty() ? ""
+                                                 : ", the filter's the total flow rate " +
+                                                       r.flow_rate->source + " less the valve's"),
+                   {},
+                   {},
+                   stem,
+                   rel});
+  }
   if (fs::exists(r.results / "fields.pvd") || fs::exists(r.results / "particles.pvd")) {
     render::ResultsPlotOptions maps;
     maps.figures.figure = o;
@@ -109,6 +139,18 @@ std::vector<ReportBlock> draw_report_figures(const CloggingReport& r,
     const render::ResultsPlot drawn = render::plot_results(r.results, maps);
     for (const fs::path& f : drawn.files) {
       const std::string stem = f.stem().string();
+      const auto map = std::find_if(drawn.deposit_maps.begin(), drawn.deposit_maps.end(),
+                                    [&](const render::DepositMap& m) { return m.figure == f; });
+      if (map != drawn.deposit_maps.end()) {
+        const std::string caption = fmt::format(
+            "Deposit thickness on the zone of monitor {} at t = {:.4g} s ({}): mean {:.4g} mm "
+            "over the zone, the monitor's thickness_mean, max {:.4g} mm",
+            map->name, map->time, fs::relative(map->pvd, r.results).generic_string(),
+            1e3 * map->mean, 1e3 * map->max);
+        out.push_back(
+            {ReportBlock::Kind::figure, caption, {}, {}, stem, fs::relative(f, r.results)});
+        continue;
+      }
       const std::string at = drawn.snapshot_times.empty()
                                  ? std::string()
                                  : fmt::format(" at t = {:.4g} s", drawn.snapshot_times.back());
@@ -188,6 +230,54 @@ std::vector<ReportBlock> report_document(const CloggingReport& r,
                       {"valve", "time to by-pass opening", "at the end", "filter flow",
                        "by-pass flow", "total flow"},
                       rows));
+    std::vector<std::vector<std::string>> events;
+    for (const ValveReport& v : r.valves)
+      for (const ValveEvent& e : v.events)
+        events.push_back(
+            {v.name, e.opened ? "opened" : "re-seated", fmt::format("{:.4g}", e.time)});
+    if (events.empty()) {
+      d.push_back(paragraph("No valve opened during the run."));
+    } else {
+      d.push_back(paragraph(
+          "Every opening and re-seating (the end of the step after which the valve changed):"));
+      d.push_back(table("valve_events", {"valve", "event", "t [s]"}, events));
+    }
+  }
+
+  d.push_back(heading("Ice through the by-pass and the filters"));
+  if (r.passages.empty()) {
+    d.push_back(
+        paragraph("No passage monitor: the run did not count the particles crossing its "
+                  "filter or valve zones."));
+  } else {
+    const std::string unit = r.dim == 2 ? "kg/m" : "kg";
+    std::vector<std::vector<std::string>> rows, classes;
+    for (const PassageReport& p : r.passages) {
+      const std::string zone =
+          p.zone.empty() ? "–" : p.zone + (p.valve ? " (valve: the by-pass)" : " (filter)");
+      rows.push_back(
+          {p.name, zone, num(p.passed), num(p.passed_mass), num(p.returned), num(p.returned_mass)});
+      for (const MonitorClass& k : p.classes) {
+        classes.push_back(
+            {p.name, fmt::format("{:.1f} – {:.1f}", 1e6 * k.r_lo, 1e6 * k.r_hi), num(k.count),
+             num(k.mass),
+             p.passed_mass > 0 ? fmt::format("{:.1f}", 100.0 * k.mass / p.passed_mass) : "–"});
+      }
+    }
+    d.push_back(
+        paragraph("The particles that crossed each zone downstream since the start, and "
+                  "back upstream (passage monitors, their last row):"));
+    d.push_back(table("passages",
+                      {"monitor", "zone", "passed", "passed ice [" + unit + "]", "returned",
+                       "returned ice [" + unit + "]"},
+                      rows));
+    if (!classes.empty()) {
+      d.push_back(paragraph("Passed downstream by size class:"));
+      d.push_back(
+          table("passage_classes",
+                {"monitor", "radius [µm]", "passed", "ice [" + unit + "]", "share of mass [%]"},
+                classes));
+    }
   }
 
   d.push_back(heading("Captured ice by size class"));
@@ -228,6 +318,22 @@ std::vector<ReportBlock> report_document(const CloggingReport& r,
                       {"from", "captured", "captured mass [kg, kg/m in 2D]", "thickness [m]",
                        "max thickness [m]", "fuel fraction [–]"},
                       rows));
+    std::vector<std::vector<std::string>> classes;
+    for (const DepositReport& x : r.deposits) {
+      for (const MonitorClass& k : x.classes) {
+        const double total = x.captured_mass.value_or(0.0);
+        classes.push_back({x.source, fmt::format("{:.1f} – {:.1f}", 1e6 * k.r_lo, 1e6 * k.r_hi),
+                           num(k.count), num(k.mass),
+                           total > 0 ? fmt::format("{:.1f}", 100.0 * k.mass / total) : "–"});
+      }
+    }
+    if (!classes.empty()) {
+      d.push_back(paragraph("Captured mass by size class (the deposit monitors' last row):"));
+      d.push_back(
+          table("deposit_classes",
+                {"from", "radius [µm]", "captured", "mass [kg, kg/m in 2D]", "share of mass [%]"},
+                classes));
+    }
   }
 
   d.push_back(heading("Figures"));

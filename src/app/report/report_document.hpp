@@ -23,14 +23,16 @@ struct ReportBlock {
   std::filesystem::path file;                  // figure: the PNG, relative to the results folder
 };
 
-// The report's figures, drawn into RESULTS/report/ (PNG): Δp(t), Q(t), and the maps and contact
-// network at the last snapshot (render/results_figures.hpp). The blocks of those that could be
+// The report's figures, drawn into RESULTS/report/ (PNG): Δp(t), Q(t), the flow split between
+// filter and by-pass of each valve, the maps and contact network at the last snapshot and the
+// deposit thickness maps (render/results_figures.hpp). The blocks of those that could be
 // drawn, with their files relative to the results folder.
 std::vector<ReportBlock> draw_report_figures(const CloggingReport& report,
                                              const render::FigureOptions& options);
 
-// The whole document: the run, the case, pressure drop and flow rate, the by-pass, the captured
-// ice by size class, the deposit, then the figures.
+// The whole document: the run, the case, pressure drop and flow rate, the by-pass (its openings
+// and re-seatings), the ice through the by-pass and the filters, the captured ice by size class,
+// the deposit (with its size classes), then the figures.
 std::vector<ReportBlock> report_document(const CloggingReport& report,
                                          const std::vector<ReportBlock>& figures);
 

@@ -162,6 +162,79 @@ TEST(ReportValve, OpeningTimeAndFlowSplitFromTheMonitors) {
       << md;
   EXPECT_NE(md.find("| spare | did not open | shut |"), std::string::npos) << md;
   EXPECT_NE(md.find("No particles"), std::string::npos) << md;
+  EXPECT_NE(md.find("No passage monitor"), std::string::npos) << md;
+  fs::remove_all(results);
+}
+
+// A valve that opens, re-seats and opens again, the ice through it by size class (a passage
+// monitor on the valve zone, named so in case.toml) and the deposit's mass by size class.
+TEST(ReportValve, EveryOpeningTheFlowSplitOverTimeAndTheIceThroughTheBypass) {
+  const fs::path results =
+      fs::temp_directory_path() / ("frazil_report_bypass_" + std::to_string(::getpid()));
+  fs::remove_all(results);
+  fs::create_directories(results / "monitors");
+  std::ofstream(results / "case.toml")
+      << "[case]\nname = \"bypass\"\nsolver = \"coupled\"\n\n[zone.valve]\ntype = "
+         "\"valve\"\n\n[zone.screen]\ntype = \"filter\"\n\n[monitor.through]\ntype = "
+         "\"passage\"\nzone = \"valve\"\n\n[monitor.sieve]\ntype = \"passage\"\nzone = "
+         "\"screen\"\n";
+  std::ofstream(results / "monitors" / "bypass.csv")
+      << "time,open,pressure_difference,flow_rate\n0.1,0,50,0\n0.2,1,120,0.4\n0.3,0,20,0\n"
+         "0.4,1,110,0.5\n";
+  // The total flow at 0.1 and 0.3 only: interpolated at 0.2, unknown at 0.4.
+  std::ofstream(results / "monitors" / "flow.csv") << "time,q\n0.1,1.0\n0.3,2.0\n";
+  std::ofstream(results / "monitors" / "through.csv")
+      << "time,passed,returned,passed_mass,returned_mass,passed_r100_200um,passed_r200_300um,"
+         "passed_mass_r100_200um,passed_mass_r200_300um\n0.1,0,0,0,0,0,0,0,0\n"
+         "0.4,7,1,0.004,0.001,3,4,0.001,0.003\n";
+  std::ofstream(results / "monitors" / "sieve.csv")
+      << "time,passed,returned,passed_mass,returned_mass\n0.4,2,0,0.0005,0\n";
+  std::ofstream(results / "monitors" / "cake.csv")
+      << "time,captured,captured_mass,thickness_mean,thickness_max,covered_fraction,"
+         "solid_fraction,fuel_fraction,pressure_difference,zone_force,captured_r100_200um,"
+         "captured_r200_300um,captured_mass_r100_200um,captured_mass_r200_300um\n"
+         "0.4,10,0.02,0.001,0.002,0.5,0.4,0.8,100,0.1,6,4,0.005,0.015\n";
+  const CloggingReport r = gather_clogging_report(results);
+  ASSERT_EQ(r.valves.size(), 1u);
+  const ValveReport& v = r.valves[0];
+  ASSERT_EQ(v.events.size(), 3u);
+  EXPECT_EQ(v.events[0].time, 0.2);
+  EXPECT_TRUE(v.events[0].opened);
+  EXPECT_EQ(v.events[1].time, 0.3);
+  EXPECT_FALSE(v.events[1].opened);
+  EXPECT_EQ(v.events[2].time, 0.4);
+  ASSERT_EQ(v.total_q.size(), 4u);
+  EXPECT_DOUBLE_EQ(v.total_q[1], 1.5);
+  EXPECT_TRUE(std::isnan(v.total_q[3]));
+  ASSERT_EQ(r.passages.size(), 2u);
+  const PassageReport& p = r.passages[1];  // monitors in file name order: sieve, through
+  EXPECT_EQ(p.name, "through");
+  EXPECT_EQ(p.zone, "valve");
+  EXPECT_TRUE(p.valve);
+  EXPECT_FALSE(r.passages[0].valve);
+  EXPECT_EQ(p.passed, 7);
+  ASSERT_EQ(p.classes.size(), 2u);
+  EXPECT_DOUBLE_EQ(p.classes[1].r_lo, 200e-6);
+  EXPECT_EQ(p.classes[1].count, 4);
+  EXPECT_EQ(p.classes[1].mass, 0.003);
+  ASSERT_EQ(r.deposits.size(), 1u);
+  ASSERT_EQ(r.deposits[0].classes.size(), 2u);
+  EXPECT_EQ(r.deposits[0].classes[0].count, 6);
+
+  const testing::CliResult report =
+      testing::run_in_process({"report", results.string(), "--width", "400"}, default_runners());
+  ASSERT_EQ(report.exit_code, 0) << report.err;
+  const std::string md = testing::slurp(results / "report.md");
+  EXPECT_NE(md.find("| bypass | opened | 0.2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| bypass | re-seated | 0.3 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| through | valve (valve: the by-pass) | 7 | 0.004 | 1 | 0.001 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| through | 200.0 – 300.0 | 4 | 0.003 | 75.0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| monitor cake | 200.0 – 300.0 | 4 | 0.015 | 75.0 |"), std::string::npos)
+      << md;
+  EXPECT_TRUE(fs::exists(results / "report" / "flow_split_bypass.png"));
+  EXPECT_NE(md.find("report/flow_split_bypass.png"), std::string::npos) << md;
   fs::remove_all(results);
 }
 
