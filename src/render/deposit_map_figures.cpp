@@ -77,7 +77,7 @@ void draw_profile(const DepositMap& d, const io::VtkDataSet& map, const std::vec
   plot.x_unit.swap(m);
   plot.y_label.swap(thickness);
   plot.y_unit.swap(mm);
-  if (d.max <= 0) plot.y_range = Range{0.0, 1.0};
+  plot.y_range = Range{0.0, d.max > 0 ? 1.05e3 * d.max : 1.0};  // from 0: the bare filter
   plot.series.push_back(std::move(s));
   render_series_plot(d.figure, plot, options);
 }
