@@ -12,7 +12,7 @@
 //   deposit_<name>.pvd   with the VTK, where the deposit monitor <name> measured at that step:
 //                  the thickness map over its zone's faces (deposit_map_output.hpp)
 //   figures/       2D: solid fraction, velocity and particles at the figure times; every
-//                  monitor's time series
+//                  monitor's time series; the deposit thickness maps at the end
 //   checkpoints/   every output.checkpoint_every_steps steps or _every_seconds of wall clock,
 //                  at the end, when interrupted (SIGINT, SIGTERM) and, after a failed step,
 //                  the last good state (coupled_any_mesh_checkpoint.hpp); `frazil run
@@ -50,6 +50,7 @@
 #include "fluid/zone_upstream_side.hpp"
 #include "io/checkpoint_folder.hpp"
 #include "particles/particle_system.hpp"
+#include "render/deposit_map_figures.hpp"
 #include "render/run_figures.hpp"
 
 namespace frazil::app {
@@ -359,6 +360,10 @@ void run_coupled(RunContext& context, CoupledSetup& s, const std::string& identi
     const render::RunFigureOptions options = figure_options(run, mesh.dim());
     std::size_t n = 0;
     if (mesh.dim() == 2) n += render::redraw_figures(context.results, options).size();
+    // The deposit thickness maps at the last snapshot, as `frazil plot` draws them.
+    n += render::draw_deposit_maps(context.results, context.results / "figures", options.figure,
+                                   options.case_name)
+             .size();
     n += monitors.draw(context.results / "figures", options.figure, false);
     spdlog::info("figures: {} files in {}", n, (context.results / "figures").string());
   }
