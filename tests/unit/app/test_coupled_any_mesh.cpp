@@ -147,6 +147,29 @@ TEST_F(CoupledAnyMesh, ACheckpointOfAnotherCaseIsRefusedNamingWhatDiffers) {
   EXPECT_NE(b.err.find("injector.ice.radii"), std::string::npos) << b.err;
 }
 
+// The passage monitors' size classes are part of what the checkpoint counts: a restart with other
+// classes is refused naming them.
+TEST_F(CoupledAnyMesh, ACheckpointWithOtherSizeClassesIsRefused) {
+  std::ofstream(dir_ / "case.toml") << testing::slurp(kCases + "filter2d/case_any_mesh.toml")
+                                    << "\n[monitor.through]\ntype = \"passage\"\nzone = "
+                                       "\"filter\"\nsize_classes = [1e-4, 2e-4, 3e-4]\n";
+  const std::string kase = (dir_ / "case.toml").string();
+  const fs::path first = dir_ / "first";
+  const testing::CliResult a = testing::run_in_process(
+      shrunk(kase, first, 10, "injector.ice.concentration_ppm"), default_runners());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const io::CheckpointFile at = io::CheckpointFile::read(io::checkpoint_path(first, 10));
+  EXPECT_EQ(at.integers("passage.0.class_counts").size(), 2u);
+  EXPECT_EQ(at.reals("passage.0.class_mass").size(), 2u);
+  std::vector<std::string> other = shrunk(kase, first, 20, "injector.ice.concentration_ppm");
+  for (const char* extra : {"--set", "monitor.through.size_classes=[1e-4, 3e-4]", "--restart"})
+    other.push_back(extra);
+  other.push_back(first.string());
+  const testing::CliResult b = testing::run_in_process(other, default_runners());
+  EXPECT_EQ(b.exit_code, 2) << b.err;
+  EXPECT_NE(b.err.find("size classes"), std::string::npos) << b.err;
+}
+
 // A pipe of 25 mm diameter and 2 cm length with a filter disk 5 mm from the inlet, fuel at
 // 0.2 m/s with 50 000 ppm of ice: the first particles reach the filter within the run.
 constexpr const char* kPipe = R"(
