@@ -25,6 +25,7 @@
 #include "io/pvd_reader.hpp"
 #include "io/vtk_reader.hpp"
 #include "render/csv_table.hpp"
+#include "render/deposit_map_figures.hpp"
 #include "restart_harness.hpp"
 
 namespace frazil::app {
@@ -146,6 +147,29 @@ TEST_F(CoupledAnyMesh, ACheckpointOfAnotherCaseIsRefusedNamingWhatDiffers) {
   EXPECT_NE(b.err.find("injector.ice.radii"), std::string::npos) << b.err;
 }
 
+// The passage monitors' size classes are part of what the checkpoint counts: a restart with other
+// classes is refused naming them.
+TEST_F(CoupledAnyMesh, ACheckpointWithOtherSizeClassesIsRefused) {
+  std::ofstream(dir_ / "case.toml") << testing::slurp(kCases + "filter2d/case_any_mesh.toml")
+                                    << "\n[monitor.through]\ntype = \"passage\"\nzone = "
+                                       "\"filter\"\nsize_classes = [1e-4, 2e-4, 3e-4]\n";
+  const std::string kase = (dir_ / "case.toml").string();
+  const fs::path first = dir_ / "first";
+  const testing::CliResult a = testing::run_in_process(
+      shrunk(kase, first, 10, "injector.ice.concentration_ppm"), default_runners());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const io::CheckpointFile at = io::CheckpointFile::read(io::checkpoint_path(first, 10));
+  EXPECT_EQ(at.integers("passage.0.class_counts").size(), 2u);
+  EXPECT_EQ(at.reals("passage.0.class_mass").size(), 2u);
+  std::vector<std::string> other = shrunk(kase, first, 20, "injector.ice.concentration_ppm");
+  for (const char* extra : {"--set", "monitor.through.size_classes=[1e-4, 3e-4]", "--restart"})
+    other.push_back(extra);
+  other.push_back(first.string());
+  const testing::CliResult b = testing::run_in_process(other, default_runners());
+  EXPECT_EQ(b.exit_code, 2) << b.err;
+  EXPECT_NE(b.err.find("size classes"), std::string::npos) << b.err;
+}
+
 // A pipe of 25 mm diameter and 2 cm length with a filter disk 5 mm from the inlet, fuel at
 // 0.2 m/s with 50 000 ppm of ice: the first particles reach the filter within the run.
 constexpr const char* kPipe = R"(
@@ -217,6 +241,33 @@ TEST_F(CoupledAnyMesh, APipeWithAFilterDiskRunsAndBuildsADeposit) {
   const std::vector<double>& state = cloud.find_point_array("state")->values;
   EXPECT_EQ(std::count(state.begin(), state.end(), 1.0),
             static_cast<long>(cake.column("captured").back()));
+
+  // The thickness map over the filter's faces, written with the VTK: its area-weighted mean is
+  // the monitor's thickness_mean at that time, its largest value thickness_max.
+  const std::vector<io::PvdEntry> maps = io::read_pvd(results / "deposit_cake.pvd");
+  ASSERT_EQ(maps.size(), snapshots.size());
+  const io::VtkDataSet map = io::read_vtk_xml(maps.back().file);
+  EXPECT_GT(map.polys.size(), 20u);
+  const std::vector<double>& h = map.find_cell_array("deposit_thickness")->values;
+  EXPECT_DOUBLE_EQ(render::deposit_map_mean(map, "map"), cake.column("thickness_mean").back());
+  EXPECT_DOUBLE_EQ(*std::max_element(h.begin(), h.end()), cake.column("thickness_max").back());
+  // The size classes (by default 5 over the injector's [r_min, r_max]) hold every captured
+  // particle and its mass.
+  double count = 0, mass = 0;
+  for (const std::string& c : cake.names()) {
+    if (c.starts_with("captured_r")) count += cake.column(c).back();
+    if (c.starts_with("captured_mass_r")) mass += cake.column(c).back();
+  }
+  EXPECT_EQ(cake.names().size(), 1u + 9u + 2u * 5u);
+  EXPECT_TRUE(cake.has("captured_r150_170um") && cake.has("captured_mass_r230_250um"));
+  EXPECT_EQ(count, cake.column("captured").back());
+  EXPECT_NEAR(mass, cake.column("captured_mass").back(), 1e-12 * mass);
+
+  // `frazil plot` draws the map seen along the filter's normal.
+  const testing::CliResult plot =
+      testing::run_in_process({"plot", results.string(), "--width", "400"}, default_runners());
+  ASSERT_EQ(plot.exit_code, 0) << plot.err;
+  EXPECT_TRUE(fs::exists(results / "figures" / "deposit_cake.png"));
 }
 
 // The pipe on 5 mm tetrahedra (some 700 cells) at 10 000 ppm, with the fluid's monitors too: the
@@ -230,6 +281,10 @@ patches = ["inlet", "outlet"]
 [monitor.flow]
 type = "flow_rate"
 patch = "outlet"
+[monitor.through]
+type = "passage"
+zone = "filter"
+size_classes = [1e-4, 2e-4, 3e-4]
 )";
   auto args = [&](const fs::path& out, int steps) {
     return std::vector<std::string>{"run",   (dir_ / "case.toml").string(),
@@ -261,8 +316,11 @@ patch = "outlet"
   EXPECT_GT(at.integers("particles.id").size(), 100u);
   EXPECT_GT(at.reals("contact.multipliers").size(), 0u);
 
-  // 3 monitors, 3 .pvd with 8 entries each, series.csv.
-  testing::expect_same_results(whole, parts, 40, 3 + 3 * 9 + 1);
+  // 4 monitors, 4 .pvd with 8 entries each (the fields, particles, contacts and the deposit
+  // map), series.csv.
+  EXPECT_EQ(io::read_pvd(whole / "deposit_cake.pvd").size(), 8u);
+  EXPECT_EQ(at.integers("passage.0.class_counts").size(), 2u);
+  testing::expect_same_results(whole, parts, 40, 4 + 4 * 9 + 1);
   EXPECT_EQ(testing::lines_of(parts / "series.csv"), 41u);
   EXPECT_EQ(testing::lines_of(parts / "monitors" / "dp.csv"), 41u);
 }
