@@ -65,8 +65,9 @@ struct FluidParams {
   int non_orthogonal_correctors = -1;
   // Stop the run (frazil::RunError) when a residual exceeds divergence_factor times its first
   // value, a field becomes NaN/Inf, or a cell's speed exceeds divergence_speed_factor times the
-  // boundary conditions' velocity scale (boundary_velocity_scale; the residuals are normalised,
-  // so a solution can grow without bound while they stay O(1)).
+  // largest speed the boundary conditions have set so far or the initial field had
+  // (boundary_velocity_scale; the residuals are normalised, so a solution can grow without
+  // bound while they stay O(1)).
   Real divergence_factor = 1e6;
   Real divergence_speed_factor = 1e3;
 

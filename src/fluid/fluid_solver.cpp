@@ -58,6 +58,8 @@ void FluidSolver::refresh_boundary(Real t) {
   require_zero_net_flux_if_closed(*mesh_, state_.boundary, t);
   total_pressure_ = has_total_pressure_faces(state_.boundary);
   if (total_pressure_) apply_inlet_dynamic_pressure(state_, mesh_->n_boundary_faces());
+  velocity_scale_ =
+      std::max(velocity_scale_, boundary_velocity_scale(state_.boundary, params_.density));
 }
 
 void FluidSolver::ensure_operators() {
@@ -376,6 +378,14 @@ TimeDiscretisation FluidSolver::begin_step(Real dt) {
     td.beta1 = 1.0 + w;
     td.beta2 = -w * w / (1.0 + w);
   }
+  if (!initial_speed_counted_) {
+    for (Index c = 0; c < mesh_->n_cells(); ++c) {
+      Real speed2 = 0;
+      for (int d = 0; d < mesh_->dim(); ++d) speed2 += state_.u[d][c] * state_.u[d][c];
+      velocity_scale_ = std::max(velocity_scale_, std::sqrt(speed2));
+    }
+    initial_speed_counted_ = true;
+  }
   refresh_boundary(state_.time + dt);
   // Fixed boundary fluxes follow the boundary values of the new time level.
   const Index ni = mesh_->n_internal_faces();
@@ -572,12 +582,13 @@ void FluidSolver::check_divergence(const IterationReport& it, long step, int out
     }
   }
   fastest = std::sqrt(fastest);
-  const Real scale = boundary_velocity_scale(state_.boundary, params_.density);
+  const Real scale = velocity_scale_;
   if (scale > 0 && fastest > params_.divergence_speed_factor * scale) {
     const Vec3& x = mesh_->cell_centroid(fastest_cell);
     fail(fmt::format(
         "speed {:.4g} m/s at cell {}, centroid ({:.6g}, {:.6g}, {:.6g}) m, is more "
-        "than {:g} times the speed the boundary conditions set, {:.4g} m/s",
+        "than {:g} times the largest speed the boundary conditions or the initial field set, "
+        "{:.4g} m/s",
         fastest, fastest_cell, x[0], x[1], x[2], params_.divergence_speed_factor, scale));
   }
 }

@@ -122,6 +122,11 @@ class FluidSolver {
   const FluidState& state() const { return state_; }
   std::span<const Real> porous_jump_values() const { return jump_; }
   Real divergence_reference() const { return first_residual_; }
+  // The largest speed the boundary conditions have set in this run, and the initial (or
+  // restored) field's: check_divergence stops a run whose cells exceed it by
+  // divergence_speed_factor. A running maximum, as a flow outlives a drive that ramps down.
+  Real velocity_scale_ = 0.0;
+  bool initial_speed_counted_ = false;
   // With cell_velocity_from_fluxes, the pressure gradient the last rebuild of the cell
   // velocities left for the next momentum predictor (empty before it, and without the option).
   const GradientField& rebuilt_velocity_pressure_gradient() const { return momentum_grad_p_; }

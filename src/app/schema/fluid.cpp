@@ -27,9 +27,10 @@ void declare_fluid(config::Schema& schema) {
       .greater_than(1.0)
       .default_value(1e3)
       .doc(
-          "The run stops as diverged when a cell's speed exceeds this factor times the speed the "
-          "boundary conditions set (the largest boundary velocity, and sqrt(2 dp / rho) over the "
-          "fixed pressures); not checked when only walls at rest bound the fluid.");
+          "The run stops as diverged when a cell's speed exceeds this factor times the largest "
+          "speed the boundary conditions have set in the run (boundary velocities, and sqrt(2 dp "
+          "/ rho) over the fixed pressures) or the initial field had; not checked when neither "
+          "moves (walls at rest, fluid at rest).");
   s.real("relax_velocity", "-")
       .greater_than(0.0)
       .max(1.0)

@@ -75,7 +75,8 @@ TEST(DivergenceStop, WritesTheLastGoodStateAndNamesWhereItFailed) {
   EXPECT_NE(r.err.find("diverged at step 2"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("at cell "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("centroid ("), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("is more than 1000 times the speed the boundary conditions set, 100 m/s"),
+  EXPECT_NE(r.err.find("is more than 1000 times the largest speed the boundary conditions or the "
+                       "initial field set, 100 m/s"),
             std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("the last good state, after step 1 (t = 10 s)"), std::string::npos) << r.err;
@@ -169,7 +170,8 @@ TEST(DivergenceStop, ACoupledRunOnAnyMeshWritesTheLastGoodStateWhenItsFluidDiver
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const long failed = number_after(r.err, "fluid: diverged at step ");
   ASSERT_GT(failed, 1) << r.err;
-  EXPECT_NE(r.err.find("is more than 1000 times the speed the boundary conditions set, 100 m/s"),
+  EXPECT_NE(r.err.find("is more than 1000 times the largest speed the boundary conditions or the "
+                       "initial field set, 100 m/s"),
             std::string::npos)
       << r.err;
   const std::string good = fmt::format("the last good state, after step {} (t = {:.6g} s)",

@@ -166,7 +166,9 @@ TEST(FluidSolver, ASpeedFarAboveTheBoundariesStopsTheRun) {
     s.step(0.01);
     ADD_FAILURE() << "no error";
   } catch (const RunError& e) {
-    EXPECT_NE(std::string(e.what()).find("times the speed the boundary conditions set, 0.5 m/s"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "times the largest speed the boundary conditions or the initial field "
+                  "set, 0.5 m/s"),
               std::string::npos)
         << e.what();
   }
