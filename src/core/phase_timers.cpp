@@ -6,12 +6,23 @@
 
 namespace frazil {
 
-void PhaseTimers::add(std::string_view phase, double seconds) {
+PhaseTime& PhaseTimers::phase(std::string_view name) {
   auto it = std::find_if(phases_.begin(), phases_.end(),
-                         [&](const PhaseTime& p) { return p.name == phase; });
-  if (it == phases_.end()) it = phases_.insert(phases_.end(), PhaseTime{std::string(phase)});
-  it->seconds += seconds;
-  it->calls += 1;
+                         [&](const PhaseTime& p) { return p.name == name; });
+  if (it == phases_.end()) it = phases_.insert(phases_.end(), PhaseTime{std::string(name)});
+  return *it;
+}
+
+void PhaseTimers::add(std::string_view name, double seconds) {
+  PhaseTime& p = phase(name);
+  p.seconds += seconds;
+  p.calls += 1;
+}
+
+void PhaseTimers::add(const PhaseTime& total) {
+  PhaseTime& p = phase(total.name);
+  p.seconds += total.seconds;
+  p.calls += total.calls;
 }
 
 double PhaseTimers::seconds(std::string_view phase) const {

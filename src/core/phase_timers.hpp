@@ -31,6 +31,8 @@ class PhaseTimers {
  public:
   // Adds `seconds` and one call to the phase (created on first use).
   void add(std::string_view phase, double seconds);
+  // Adds another timer's phase, its seconds and its calls.
+  void add(const PhaseTime& total);
 
   // Times the enclosing scope as one call of `phase`.
   class Scope {
@@ -64,6 +66,7 @@ class PhaseTimers {
   std::string summary_table(double wall_seconds) const;
 
  private:
+  PhaseTime& phase(std::string_view name);  // found, or appended with nothing in it
   std::vector<PhaseTime> phases_;
 };
 

@@ -293,10 +293,15 @@ void run_coupled(RunContext& context, CoupledSetup& s, const std::string& identi
     }
     coupling::CoupledStepReport step;
     try {
-      auto timer = context.timers.scope("coupled step");
-      for (PassageMonitor* p : r.passages) p->remember();
+      // The coupled step's own stages (fluid solve, particles + contacts, ...) are added to the
+      // run's table at its end.
+      context.timers.time("monitors", [&] {
+        for (PassageMonitor* p : r.passages) p->remember();
+      });
       step = r.coupled->step(dt);
-      for (PassageMonitor* p : r.passages) p->count();
+      context.timers.time("monitors", [&] {
+        for (PassageMonitor* p : r.passages) p->count();
+      });
     } catch (const RunError& e) {
       progress.finish();
       throw last_good.stop(
@@ -350,6 +355,7 @@ void run_coupled(RunContext& context, CoupledSetup& s, const std::string& identi
     progress.update(n, static_cast<double>(n) / static_cast<double>(steps));
   }
   progress.finish();
+  for (const PhaseTime& stage : r.coupled->timers().phases()) context.timers.add(stage);
   monitors.report(*r.fluid);
   spdlog::info("coupled run: {} steps, {} injected, {} in the domain, {} escaped", done,
                r.coupled->injected(), r.particles->store().size(), r.coupled->escaped());

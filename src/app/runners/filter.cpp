@@ -162,13 +162,6 @@ std::vector<Real> snapshot_times(const RunSettings& run, long steps, Real dt) {
   return times;
 }
 
-// Adds a phase's total time and its real number of calls (PhaseTimers::add counts one call per
-// add, so the remaining calls are added with zero seconds: the total stays exact).
-void add_phase_total(PhaseTimers& timers, const PhaseTime& phase) {
-  timers.add(phase.name, phase.seconds);
-  for (long k = 1; k < phase.calls; ++k) timers.add(phase.name, 0.0);
-}
-
 void run_filter(RunContext& context, const coupling::FilterCaseParams& params,
                 const io::CheckpointFile* restart) {
   const RunSettings& run = context.settings;
@@ -275,7 +268,7 @@ void run_filter(RunContext& context, const coupling::FilterCaseParams& params,
       coupling::run_filter_case(params, context.results, callbacks);
   progress.finish();
   if (!checkpoint.empty()) spdlog::info("checkpoint: {}", checkpoint.string());
-  for (const PhaseTime& phase : result.phases) add_phase_total(context.timers, phase);
+  for (const PhaseTime& phase : result.phases) context.timers.add(phase);
 
   spdlog::info(
       "filter case: {} steps, pressure drop {:.4g} Pa, {} injected, {} captured, "

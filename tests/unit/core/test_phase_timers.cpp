@@ -23,6 +23,20 @@ TEST(PhaseTimers, AddAccumulatesSecondsAndCalls) {
   EXPECT_DOUBLE_EQ(timers.seconds("never"), 0.0);
 }
 
+// Another timer's phase comes with its seconds and its calls, to a new phase or an existing one.
+TEST(PhaseTimers, AddingAPhaseKeepsItsSecondsAndCalls) {
+  PhaseTimers t;
+  t.add("fluid solve", 0.5);
+  t.add(PhaseTime{"fluid solve", 2.0, 40});
+  t.add(PhaseTime{"particles", 1.25, 7});
+  ASSERT_EQ(t.phases().size(), 2u);
+  EXPECT_DOUBLE_EQ(t.phases()[0].seconds, 2.5);
+  EXPECT_EQ(t.phases()[0].calls, 41);
+  EXPECT_EQ(t.phases()[1].name, "particles");
+  EXPECT_DOUBLE_EQ(t.phases()[1].seconds, 1.25);
+  EXPECT_EQ(t.phases()[1].calls, 7);
+}
+
 TEST(PhaseTimers, ScopesMeasureAtLeastTheirDuration) {
   PhaseTimers timers;
   for (int i = 0; i < 3; ++i) {
