@@ -49,18 +49,35 @@ void CoupledSystem::check_particles() const {
 
 // Sub-steps so that no particle moves more than half the smallest radius in one:
 // ceil(2 dt v_max / r_min), v_max over the particle velocities and the fluid velocities at the
-// particles, at most max_substeps.
+// particles, at most max_substeps. A particle that needs more and is over ten times faster than
+// the fluid at any particle was thrown, not carried: the run stops naming it (its contact
+// detection distance would span the packing, and the candidate pairs grow as N^2).
 int CoupledSystem::substeps_for(Real dt) const {
   if (!params_.substepping) return 1;
   const auto& st = particles_->store();
   if (st.empty()) return 1;
-  Real v_max = 0, r_min = 1e300;
+  Real v_particle = 0, u_fluid = 0, r_min = 1e300;
+  Index fastest = 0;
   for (Index p = 0; p < st.size(); ++p) {
-    v_max = std::max(v_max, st.velocity()[p].norm());
-    v_max = std::max(v_max, interp_.at(st.position()[p], host_[p]).norm());
+    const Real v = st.velocity()[p].norm();
+    if (v > v_particle) {
+      v_particle = v;
+      fastest = p;
+    }
+    u_fluid = std::max(u_fluid, interp_.at(st.position()[p], host_[p]).norm());
     r_min = std::min(r_min, st.radius()[p]);
   }
+  const Real v_max = std::max(v_particle, u_fluid);
   const int n = static_cast<int>(std::ceil(2 * dt * v_max / r_min));
+  if (n > params_.max_substeps && v_particle > 10 * u_fluid) {
+    const Vec3& x = st.position()[fastest];
+    throw RunError(fmt::format(
+        "coupling: step {} (t = {:.6g} s): particle {} at ({:.6g}, {:.6g}, {:.6g}) m moves at "
+        "{:.4g} m/s, over 10 times the fastest fluid at any particle ({:.4g} m/s), and would "
+        "need {} particle sub-steps (at most {}): a contact or boundary response threw it",
+        steps_ + 1, fluid_->time(), ids_.ids()[static_cast<std::size_t>(fastest)], x[0], x[1], x[2],
+        v_particle, u_fluid, n, params_.max_substeps));
+  }
   return std::clamp(n, 1, params_.max_substeps);
 }
 

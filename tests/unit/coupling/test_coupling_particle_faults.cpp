@@ -147,5 +147,20 @@ TEST_F(FaultyStep, AParticleThatLeavesTheMeshStopsTheStepNamingWhereItIs) {
   EXPECT_TRUE(std::isfinite(x[1]));
 }
 
+// A particle thrown at 50 m/s into a 0.01 m/s flow would need 667 sub-steps of the 16 allowed,
+// and its contact detection distance would span the channel: the step stops naming it.
+TEST_F(FaultyStep, AParticleFarFasterThanTheFluidStopsTheStepNamingIt) {
+  build(Vec3::Zero());
+  particles_->store().velocity()[0] = Vec3(0, 50, 0);
+  const std::string message = failed_step();
+  EXPECT_EQ(message.rfind("coupling: step 1 (t = 0.001 s): particle 0 at (0.005, 0.0025, 0) m "
+                          "moves at 50 m/s, over 10 times the fastest fluid at any particle",
+                          0),
+            0u)
+      << message;
+  EXPECT_NE(message.find("would need 667 particle sub-steps (at most 16)"), std::string::npos)
+      << message;
+}
+
 }  // namespace
 }  // namespace frazil::coupling
