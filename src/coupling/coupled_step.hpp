@@ -154,7 +154,17 @@ class CoupledSystem {
   void sample_fluid();  // per-particle FluidSample and drag coefficient k_p
   void linearise_drag(Real dt);
   // Parts of the particle stage (coupled_step_particles.cpp).
+  struct ParticleSpeeds {
+    Real particle = 0;   // the fastest particle's speed
+    Index fastest = 0;   // its store index
+    Real fluid = 0;      // the fastest fluid velocity at any particle
+    Real r_min = 1e300;  // the smallest radius
+  };
+  ParticleSpeeds particle_speeds() const;
   int substeps_for(Real dt) const;
+  // RunError when the fastest particle moves more than half the smallest radius in a sub-step h
+  // and over ten times faster than the fluid: a contact or boundary response threw it.
+  void stop_if_thrown(const ParticleSpeeds& s, Real h) const;
   void check_particles() const;  // RunError for the first faulty particle
   void mark_particles_in_contact();
   static void add_substep_report(const particles::StepReport& pr, CoupledStepReport& r);

@@ -24,7 +24,10 @@ void CoupledSystem::step_particles(Real dt, CoupledStepReport& r) {
   const Real h = dt / n_sub;
   r.substeps = n_sub;
   for (int s = 0; s < n_sub && !st.empty(); ++s) {
-    if (s > 0) locate();
+    if (s > 0) {
+      locate();
+      stop_if_thrown(particle_speeds(), h);
+    }
     sample_fluid();
     particles::StepReport pr = particles_->solve_velocities(provider_, h, host_);
     ids_.scatter_add(particles_->drag_impulse(), j_by_id_);
@@ -47,38 +50,45 @@ void CoupledSystem::check_particles() const {
                                describe(*fault)));
 }
 
-// Sub-steps so that no particle moves more than half the smallest radius in one:
-// ceil(2 dt v_max / r_min), v_max over the particle velocities and the fluid velocities at the
-// particles, at most max_substeps. A particle that needs more and is over ten times faster than
-// the fluid at any particle was thrown, not carried: the run stops naming it (its contact
-// detection distance would span the packing, and the candidate pairs grow as N^2).
-int CoupledSystem::substeps_for(Real dt) const {
-  if (!params_.substepping) return 1;
+CoupledSystem::ParticleSpeeds CoupledSystem::particle_speeds() const {
   const auto& st = particles_->store();
-  if (st.empty()) return 1;
-  Real v_particle = 0, u_fluid = 0, r_min = 1e300;
-  Index fastest = 0;
+  ParticleSpeeds s;
   for (Index p = 0; p < st.size(); ++p) {
     const Real v = st.velocity()[p].norm();
-    if (v > v_particle) {
-      v_particle = v;
-      fastest = p;
+    if (v > s.particle) {
+      s.particle = v;
+      s.fastest = p;
     }
-    u_fluid = std::max(u_fluid, interp_.at(st.position()[p], host_[p]).norm());
-    r_min = std::min(r_min, st.radius()[p]);
+    s.fluid = std::max(s.fluid, interp_.at(st.position()[p], host_[p]).norm());
+    s.r_min = std::min(s.r_min, st.radius()[p]);
   }
-  const Real v_max = std::max(v_particle, u_fluid);
-  const int n = static_cast<int>(std::ceil(2 * dt * v_max / r_min));
-  if (n > params_.max_substeps && v_particle > 10 * u_fluid) {
-    const Vec3& x = st.position()[fastest];
-    throw RunError(fmt::format(
-        "coupling: step {} (t = {:.6g} s): particle {} at ({:.6g}, {:.6g}, {:.6g}) m moves at "
-        "{:.4g} m/s, over 10 times the fastest fluid at any particle ({:.4g} m/s), and would "
-        "need {} particle sub-steps (at most {}): a contact or boundary response threw it",
-        steps_ + 1, fluid_->time(), ids_.ids()[static_cast<std::size_t>(fastest)], x[0], x[1], x[2],
-        v_particle, u_fluid, n, params_.max_substeps));
-  }
+  return s;
+}
+
+// Sub-steps so that no particle moves more than half the smallest radius in one:
+// ceil(2 dt v_max / r_min), v_max over the particle velocities and the fluid velocities at the
+// particles, at most max_substeps.
+int CoupledSystem::substeps_for(Real dt) const {
+  if (!params_.substepping) return 1;
+  if (particles_->store().empty()) return 1;
+  const ParticleSpeeds s = particle_speeds();
+  const int n = static_cast<int>(std::ceil(2 * dt * std::max(s.particle, s.fluid) / s.r_min));
+  if (n > params_.max_substeps) stop_if_thrown(s, dt / params_.max_substeps);
   return std::clamp(n, 1, params_.max_substeps);
+}
+
+// A thrown particle would make its contact detection distance (2 h v) span the packing, and
+// the candidate pairs grow as N^2: the run stops naming it instead.
+void CoupledSystem::stop_if_thrown(const ParticleSpeeds& s, Real h) const {
+  if (!(2 * h * s.particle > s.r_min && s.particle > 10 * s.fluid)) return;
+  const Vec3& x = particles_->store().position()[s.fastest];
+  throw RunError(fmt::format(
+      "coupling: step {} (t = {:.6g} s): particle {} at ({:.6g}, {:.6g}, {:.6g}) m moves at "
+      "{:.4g} m/s, over 10 times the fastest fluid at any particle ({:.4g} m/s), more than half "
+      "the smallest radius in a particle sub-step of {:.4g} s (at most {} per step): a contact "
+      "or boundary response threw it",
+      steps_ + 1, fluid_->time(), ids_.ids()[static_cast<std::size_t>(s.fastest)], x[0], x[1], x[2],
+      s.particle, s.fluid, h, params_.max_substeps));
 }
 
 // The particles with an active contact (lambda > 0) in the last projection, by id: they take

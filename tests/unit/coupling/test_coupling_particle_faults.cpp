@@ -148,7 +148,8 @@ TEST_F(FaultyStep, AParticleThatLeavesTheMeshStopsTheStepNamingWhereItIs) {
 }
 
 // A particle thrown at 50 m/s into a 0.01 m/s flow would need 667 sub-steps of the 16 allowed,
-// and its contact detection distance would span the channel: the step stops naming it.
+// and its contact detection distance would span the channel: the step stops naming it. (The
+// same test runs before every later sub-step of a step.)
 TEST_F(FaultyStep, AParticleFarFasterThanTheFluidStopsTheStepNamingIt) {
   build(Vec3::Zero());
   particles_->store().velocity()[0] = Vec3(0, 50, 0);
@@ -158,7 +159,9 @@ TEST_F(FaultyStep, AParticleFarFasterThanTheFluidStopsTheStepNamingIt) {
                           0),
             0u)
       << message;
-  EXPECT_NE(message.find("would need 667 particle sub-steps (at most 16)"), std::string::npos)
+  EXPECT_NE(message.find("more than half the smallest radius in a particle sub-step of 6.25e-05 s "
+                         "(at most 16 per step)"),
+            std::string::npos)
       << message;
 }
 
