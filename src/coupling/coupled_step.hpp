@@ -155,10 +155,11 @@ class CoupledSystem {
   void linearise_drag(Real dt);
   // Parts of the particle stage (coupled_step_particles.cpp).
   struct ParticleSpeeds {
-    Real particle = 0;   // the fastest particle's speed
-    Index fastest = 0;   // its store index
-    Real fluid = 0;      // the fastest fluid velocity at any particle
-    Real r_min = 1e300;  // the smallest radius
+    Real particle = 0;        // the fastest particle's speed
+    Index fastest = 0;        // its store index
+    Real fluid = 0;           // the fastest fluid velocity at any particle
+    Index fastest_fluid = 0;  // the store index of that particle
+    Real r_min = 1e300;       // the smallest radius
   };
   ParticleSpeeds particle_speeds() const;
   int substeps_for(Real dt) const;

@@ -59,7 +59,11 @@ CoupledSystem::ParticleSpeeds CoupledSystem::particle_speeds() const {
       s.particle = v;
       s.fastest = p;
     }
-    s.fluid = std::max(s.fluid, interp_.at(st.position()[p], host_[p]).norm());
+    const Real u = interp_.at(st.position()[p], host_[p]).norm();
+    if (u > s.fluid) {
+      s.fluid = u;
+      s.fastest_fluid = p;
+    }
     s.r_min = std::min(s.r_min, st.radius()[p]);
   }
   return s;
@@ -67,12 +71,29 @@ CoupledSystem::ParticleSpeeds CoupledSystem::particle_speeds() const {
 
 // Sub-steps so that no particle moves more than half the smallest radius in one:
 // ceil(2 dt v_max / r_min), v_max over the particle velocities and the fluid velocities at the
-// particles, at most max_substeps.
+// particles, at most max_substeps. Needing more than four times that stops the run: the contact
+// detection distance 2 h v would span the packing and the candidate pairs grow as N^2 (a 3D run
+// grew past 10 GB so).
 int CoupledSystem::substeps_for(Real dt) const {
   if (!params_.substepping) return 1;
-  if (particles_->store().empty()) return 1;
+  const auto& st = particles_->store();
+  if (st.empty()) return 1;
   const ParticleSpeeds s = particle_speeds();
-  const int n = static_cast<int>(std::ceil(2 * dt * std::max(s.particle, s.fluid) / s.r_min));
+  const Real v_max = std::max(s.particle, s.fluid);
+  const Real needed = std::ceil(2 * dt * v_max / s.r_min);
+  if (needed > 4.0 * params_.max_substeps) {
+    const Index p = s.particle >= s.fluid ? s.fastest : s.fastest_fluid;
+    const Vec3& x = st.position()[p];
+    throw RunError(fmt::format(
+        "coupling: step {} (t = {:.6g} s): {}particle {} at ({:.6g}, {:.6g}, {:.6g}) m moves "
+        "at {:.4g} m/s and needs {:.4g} particle sub-steps (at most {}; a particle moves at most "
+        "half the smallest radius, {:.4g} m, in one): time.dt is too long for this flow, or the "
+        "flow has diverged there",
+        steps_ + 1, fluid_->time(), s.particle >= s.fluid ? "" : "the fluid at ",
+        ids_.ids()[static_cast<std::size_t>(p)], x[0], x[1], x[2], v_max, needed,
+        params_.max_substeps, s.r_min / 2));
+  }
+  const int n = static_cast<int>(needed);
   if (n > params_.max_substeps) stop_if_thrown(s, dt / params_.max_substeps);
   return std::clamp(n, 1, params_.max_substeps);
 }

@@ -7,11 +7,12 @@
 // has the good step.
 // The built-in filter case (src/app/runners/filter.cpp) does the same: pushed far beyond what its
 // SIMPLE can follow (inlet 1000 m/s, dt 1000 s, three outer iterations without relaxation, the
-// stall check off), its fluid goes non-finite; with time steps 10 000 times its own (10 s) its
-// particles cross the channel's walls in one step and the run stops naming the lost particle,
-// where it is and its velocity. Either way the state after the last good step is a checkpoint that
-// reads back, with finite values, and the last entry of fields.pvd and particles.pvd. The coupled
-// runner on any mesh does the same for the channel given through named patches.
+// stall check off), its fluid goes non-finite; with a time step 50 times its own its particles
+// would need far more sub-steps than allowed and the run stops naming the particle (a particle
+// lost outside the mesh is named the same way, test_coupling_particle_faults.cpp). Either way the
+// state after the last good step is a checkpoint that reads back, with finite values, and the last
+// entry of fields.pvd and particles.pvd. The coupled runner on any mesh does the same for the
+// channel given through named patches.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -181,44 +182,36 @@ TEST(DivergenceStop, ACoupledRunOnAnyMeshWritesTheLastGoodStateWhenItsFluidDiver
   fs::remove_all(results);
 }
 
-// Steps of 10 s at a 100 m/s inflow carry a particle through a wall within a sub-step after the
-// first step (which the last good state needs). The speed is a setting of the flow's dynamics,
-// not a threshold: on 2026-12-25 (the fluid's speed check in place) 100 m/s lost one at step 2,
-// 250 and 300 at step 1, while 150 and 200 stopped first on the fluid's speed.
-TEST(DivergenceStop, TheFilterCaseNamesAParticleLostThroughAWall) {
-  const fs::path results = fs::temp_directory_path() / "frazil_divergence_stop_lost";
+// A time step far too long for the flow: at 1 m/s and dt = 0.05 s a particle would cross 678
+// half radii in one step, 42 times the 16 sub-steps allowed. The run stops in its first particle
+// stage naming the particle, the speed and what to change, with the state before the step
+// written (the contact detection distance would otherwise span the channel; a 3D run grew past
+// 10 GB so).
+TEST(DivergenceStop, TheFilterCaseStopsWhenItsParticlesNeedFarMoreSubStepsThanAllowed) {
+  const fs::path results = fs::temp_directory_path() / "frazil_divergence_stop_substeps";
   fs::remove_all(results);
   const testing::CliResult r = testing::run_in_process(
-      testing::tiny_filter_run(
-          results, 30,
-          {"time.dt=10", "fluid.inlet_velocity=100", "fluid.algorithm=\"simple\"",
-           "fluid.relax_velocity=1.0", "fluid.relax_pressure=1.0", "fluid.max_outer_iterations=3",
-           "output.figures=false"}),
+      testing::tiny_filter_run(results, 30,
+                               {"time.dt=0.05", "fluid.inlet_velocity=1", "output.figures=false"}),
       default_runners());
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  const long failed = number_after(r.err, "coupling: step ");
-  ASSERT_GT(failed, 1) << r.err;
-  // "coupling: step N (t = T s): particle ID is lost outside the mesh: position (X, Y, Z) is in
-  // no cell and no escape boundary removed it (velocity (...))"
-  const std::size_t at = r.err.find("coupling: step ");
-  long step = 0, id = -1;
-  double t = 0, x = 0, y = 0, z = -1;
+  const std::size_t at = r.err.find("coupling: step 1 (t = 0.05 s): the fluid at particle ");
+  ASSERT_NE(at, std::string::npos) << r.err;
+  long id = -1;
+  double x = -1, y = -1, z = -1, speed = 0, needed = 0;
   ASSERT_EQ(std::sscanf(r.err.c_str() + at,
-                        "coupling: step %ld (t = %lf s): particle %ld is lost outside the mesh: "
-                        "position (%lf, %lf, %lf)",
-                        &step, &t, &id, &x, &y, &z),
+                        "coupling: step 1 (t = 0.05 s): the fluid at particle %ld at (%lf, %lf, "
+                        "%lf) m moves at %lf m/s and needs %lf particle sub-steps (at most 16",
+                        &id, &x, &y, &z, &speed, &needed),
             6)
       << r.err;
-  EXPECT_EQ(step, failed);
   EXPECT_GE(id, 0);
-  EXPECT_NE(r.err.find(") is in no cell and no escape boundary removed it (velocity (", at),
-            std::string::npos)
-      << r.err;
-  EXPECT_DOUBLE_EQ(t, 10.0 * static_cast<double>(failed));
-  // Outside the 2 cm x 1 cm channel, not merely reported so.
-  EXPECT_TRUE(x < 0 || x > 0.02 || y < 0 || y > 0.01) << r.err;
-  EXPECT_EQ(z, 0.0);
-  expect_last_good_state(results, failed - 1, 10.0);
+  EXPECT_TRUE(x >= 0 && x <= 0.02 && y >= 0 && y <= 0.01) << r.err;  // in the channel
+  EXPECT_GT(speed, 0.9);  // the inlet's 1 m/s, give or take the wall layer
+  EXPECT_GT(needed, 4 * 16);
+  EXPECT_NE(r.err.find("time.dt is too long for this flow"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the last good state, after step 0 (t = 0 s)"), std::string::npos) << r.err;
+  expect_last_good_state(results, 0, 0.05);
   fs::remove_all(results);
 }
 

@@ -147,15 +147,15 @@ TEST_F(FaultyStep, AParticleThatLeavesTheMeshStopsTheStepNamingWhereItIs) {
   EXPECT_TRUE(std::isfinite(x[1]));
 }
 
-// A particle thrown at 50 m/s into a 0.01 m/s flow would need 667 sub-steps of the 16 allowed,
-// and its contact detection distance would span the channel: the step stops naming it. (The
-// same test runs before every later sub-step of a step.)
+// A particle thrown at 3 m/s into a 0.01 m/s flow would need 40 sub-steps of the 16 allowed
+// and, at 16, would move 2.5 half radii in one: the step stops naming it. (The same test runs
+// before every later sub-step of a step.)
 TEST_F(FaultyStep, AParticleFarFasterThanTheFluidStopsTheStepNamingIt) {
   build(Vec3::Zero());
-  particles_->store().velocity()[0] = Vec3(0, 50, 0);
+  particles_->store().velocity()[0] = Vec3(0, 3, 0);
   const std::string message = failed_step();
   EXPECT_EQ(message.rfind("coupling: step 1 (t = 0.001 s): particle 0 at (0.005, 0.0025, 0) m "
-                          "moves at 50 m/s, over 10 times the fastest fluid at any particle",
+                          "moves at 3 m/s, over 10 times the fastest fluid at any particle",
                           0),
             0u)
       << message;
@@ -163,6 +163,21 @@ TEST_F(FaultyStep, AParticleFarFasterThanTheFluidStopsTheStepNamingIt) {
                          "(at most 16 per step)"),
             std::string::npos)
       << message;
+}
+
+// At 50 m/s the particle would need 667 sub-steps, over four times the 16 allowed: the step stops
+// before any, naming the particle, its speed and the time step.
+TEST_F(FaultyStep, NeedingFarMoreSubStepsThanAllowedStopsTheStep) {
+  build(Vec3::Zero());
+  particles_->store().velocity()[0] = Vec3(0, 50, 0);
+  const std::string message = failed_step();
+  EXPECT_EQ(message.rfind("coupling: step 1 (t = 0.001 s): particle 0 at (0.005, "
+                          "0.0025, 0) m moves at 50 m/s and needs 667 particle sub-steps (at most "
+                          "16;",
+                          0),
+            0u)
+      << message;
+  EXPECT_NE(message.find("time.dt is too long for this flow"), std::string::npos) << message;
 }
 
 }  // namespace
