@@ -3,9 +3,9 @@
 // ACM TOG 34(3) 2015 and Project Chrono's ChSolverAPGD (method.md §3.6), on the Jacobi-scaled
 // dual problem: lambda = S mu, S = diag(A)^-1/2 (A_cc = dt^2 (1/m_i + 1/m_j), > 0 for every
 // row), min_{mu >= 0} 1/2 mu^T (S A S) mu + (S b)^T mu, whose diagonal is 1. The scaling keeps
-// the projection onto lambda >= 0 a clip and the stopping test (on phi, unscaled) unchanged; in
-// the filter's deposit, where the effective contact masses k dt spread over a factor ~30, it
-// halves the iterations (docs/performance/particles.md). In mu:
+// the projection onto lambda >= 0 a clip and the stopping test (on phi, unscaled) unchanged; it
+// pays where the effective contact masses (k dt in a deposit) spread widely
+// (docs/performance/particles.md). In mu:
 //   g = A y + b;  mu' = max(0, y - g/L), L doubled until the quadratic upper bound holds;
 //   theta' = (-theta^2 + theta sqrt(theta^2 + 4))/2, beta = theta(1 - theta)/(theta^2 + theta');
 //   y' = mu' + beta (mu' - mu); restart (y' = mu', theta' = 1) if g.(mu' - mu) > 0;
