@@ -46,6 +46,7 @@ add_library(frazil_app_lib
   monitors/monitor_factory.cpp
   monitors/deposit_monitor.cpp
   monitors/passage_monitor.cpp
+  monitors/size_class_columns.cpp
   cli.cpp
   interrupt.cpp
   commands/common.cpp

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "render/monitor_figures.hpp"
+#include "app/monitors/size_class_columns.hpp"
 
 namespace frazil::app {
 
@@ -23,9 +23,7 @@ std::vector<std::string> DepositMonitor::columns() const {
   std::vector<std::string> c{"captured",      "captured_mass",       "thickness_mean",
                              "thickness_max", "covered_fraction",    "solid_fraction",
                              "fuel_fraction", "pressure_difference", "zone_force"};
-  for (const char* prefix : {"captured", "captured_mass"})
-    for (std::size_t k = 0; k + 1 < classes_.size(); ++k)
-      c.push_back(render::size_class_column(prefix, classes_[k], classes_[k + 1]));
+  append_size_class_columns(c, "captured", "captured_mass", classes_);
   return c;
 }
 
@@ -33,23 +31,13 @@ std::vector<std::string> DepositMonitor::units() const {
   const bool plane = dim_ == 2;  // per unit depth
   std::vector<std::string> u{"-",  plane ? "kg/m" : "kg", "m", "m", "-", "-", "-",
                              "Pa", plane ? "N/m" : "N"};
-  const std::size_t n = classes_.empty() ? 0 : classes_.size() - 1;
-  u.insert(u.end(), n, "-");
-  u.insert(u.end(), n, plane ? "kg/m" : "kg");
+  append_size_class_units(u, n_size_classes(classes_), plane ? "kg/m" : "kg");
   return u;
 }
 
 std::vector<std::vector<std::size_t>> DepositMonitor::figure_groups() const {
   std::vector<std::vector<std::size_t>> g{{0}, {1}, {2, 3}, {4, 5, 6}, {7}, {8}};
-  const std::size_t n = classes_.empty() ? 0 : classes_.size() - 1;
-  if (n == 0) return g;
-  std::vector<std::size_t> counts, masses;
-  for (std::size_t k = 0; k < n; ++k) {
-    counts.push_back(9 + k);
-    masses.push_back(9 + n + k);
-  }
-  g.push_back(counts);
-  g.push_back(masses);
+  append_size_class_groups(g, 9, n_size_classes(classes_));
   return g;
 }
 

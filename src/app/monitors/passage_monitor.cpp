@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "render/monitor_figures.hpp"
+#include "app/monitors/size_class_columns.hpp"
 
 namespace frazil::app {
 
@@ -15,40 +15,22 @@ PassageMonitor::PassageMonitor(std::string name, std::int64_t every_steps, std::
       particles_(&particles),
       dim_(dim) {}
 
-namespace {
-std::size_t n_classes(const coupling::ZonePassage& p) {
-  return p.class_edges().empty() ? 0 : p.class_edges().size() - 1;
-}
-}  // namespace
-
 std::vector<std::string> PassageMonitor::columns() const {
   std::vector<std::string> c{"passed", "returned", "passed_mass", "returned_mass"};
-  const std::vector<Real>& e = passage_.class_edges();
-  for (const char* prefix : {"passed", "passed_mass"})
-    for (std::size_t k = 0; k < n_classes(passage_); ++k)
-      c.push_back(render::size_class_column(prefix, e[k], e[k + 1]));
+  append_size_class_columns(c, "passed", "passed_mass", passage_.class_edges());
   return c;
 }
 
 std::vector<std::string> PassageMonitor::units() const {
   const char* mass = dim_ == 2 ? "kg/m" : "kg";  // per unit depth
   std::vector<std::string> u{"-", "-", mass, mass};
-  u.insert(u.end(), n_classes(passage_), "-");
-  u.insert(u.end(), n_classes(passage_), mass);
+  append_size_class_units(u, n_size_classes(passage_.class_edges()), mass);
   return u;
 }
 
 std::vector<std::vector<std::size_t>> PassageMonitor::figure_groups() const {
   std::vector<std::vector<std::size_t>> g{{0, 1}, {2, 3}};
-  const std::size_t n = n_classes(passage_);
-  if (n == 0) return g;
-  std::vector<std::size_t> counts, masses;
-  for (std::size_t k = 0; k < n; ++k) {
-    counts.push_back(4 + k);
-    masses.push_back(4 + n + k);
-  }
-  g.push_back(counts);
-  g.push_back(masses);
+  append_size_class_groups(g, 4, n_size_classes(passage_.class_edges()));
   return g;
 }
 
